@@ -1,0 +1,19 @@
+# rig_add_program(NAME): cmd/NAME.cpp linked to the library, installed with its man page.
+function(rig_add_program name)
+  add_executable(${name} ${CMAKE_SOURCE_DIR}/cmd/${name}.cpp)
+  target_link_libraries(${name} PRIVATE rig)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${CMAKE_SOURCE_DIR}/man/man1/${name}.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  set_property(GLOBAL APPEND PROPERTY RIG_PROGRAMS ${name})
+endfunction()
+
+# rig_add_unit_tests(MODULE SOURCES...): one doctest executable per module, one CTest.
+function(rig_add_unit_tests module)
+  set(target unit_${module})
+  add_executable(${target} ${CMAKE_SOURCE_DIR}/tests/unit/support/main.cpp ${ARGN})
+  target_link_libraries(${target} PRIVATE rig doctest::doctest)
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit ${CMAKE_SOURCE_DIR}/lib/src)
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME unit.${module} COMMAND ${target})
+  set_tests_properties(unit.${module} PROPERTIES ENVIRONMENT "RIG_SHARE=${CMAKE_SOURCE_DIR}/share/rig")
+endfunction()

@@ -1,0 +1,74 @@
+#pragma once
+// Conventions every program shares: the error-to-exit-code boundary, provenance lines,
+// inputs and outputs named by path or "-", and where share/rig lives.
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include <CLI/CLI.hpp>
+
+#include "rig/io/error.hpp"
+
+namespace rig::io {
+
+//! Runs a program's body: parses nothing itself, but maps every exception to its diagnostic
+//! on stderr and its exit status (CLI11 parse errors to 2, rig::Error to its code).
+int run_program(std::string_view program, const std::function<int()>& body);
+
+//! Parses the command line with CLI11, turning --help into exit 0 by a special exception.
+void parse(CLI::App& app, int argc, char** argv);
+
+//! "# program version args..." for the output's comments (arguments quoted when needed).
+std::string provenance(std::string_view program, int argc, char** argv);
+
+//! Adds the shared --precision option to an app.
+CLI::Option* add_precision_option(CLI::App& app, int& precision);
+
+//! An input stream from a path, or stdin for "-" or empty.
+class Input {
+ public:
+  explicit Input(const std::string& path);
+  std::istream& stream() { return *in_; }
+  [[nodiscard]] const std::string& name() const { return name_; }
+
+ private:
+  std::unique_ptr<std::ifstream> file_;
+  std::istream* in_;
+  std::string name_;
+};
+
+//! An output to a path, or stdout for "-" or empty. A file is written beside its target and
+//! renamed into place by commit(), so a run that fails leaves no partial file behind.
+class Output {
+ public:
+  explicit Output(const std::string& path);
+  ~Output();
+  Output(const Output&) = delete;
+  Output& operator=(const Output&) = delete;
+  std::ostream& stream() { return *out_; }
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] bool is_stdout() const { return file_ == nullptr; }
+  //! Flushes and moves the file into place; an I/O error if either fails.
+  void commit();
+
+ private:
+  std::unique_ptr<std::ofstream> file_;
+  std::ostream* out_;
+  std::string name_;
+  std::filesystem::path temp_;
+  bool committed_ = false;
+};
+
+//! True when the stream is a terminal (for progress and previews; never on a pipe).
+bool stdout_is_terminal();
+bool stderr_is_terminal();
+
+//! A model file: a path as given if it exists, else NAME or NAME.json in share/rig
+//! ($RIG_SHARE, the installed data dir, the source tree). Missing: exit 66.
+std::filesystem::path find_model(const std::string& name_or_path);
+
+} // namespace rig::io

@@ -1,0 +1,149 @@
+#include <cstdlib>
+#include <iostream>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "rig/io/cli.hpp"
+#include "rig/version.hpp"
+
+namespace rig::io {
+
+namespace {
+// quote an argument for the provenance line when a shell would need it
+std::string shell_quote(std::string_view arg) {
+  const bool plain = !arg.empty() && arg.find_first_not_of(
+      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.,:/=+@%") == std::string_view::npos;
+  if (plain) return std::string(arg);
+  std::string out = "'";
+  for (char c : arg) {
+    if (c == '\'') out += "'\\''";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out + "'";
+}
+} // namespace
+
+int run_program(std::string_view program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const CLI::CallForHelp&) {
+    return 0; // help was printed by parse()
+  } catch (const CLI::CallForAllHelp&) {
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << fmt::format("{}: {}\n{}: try '{} --help'\n", program, e.what(), program, program);
+    return static_cast<int>(Exit::usage);
+  } catch (const Error& e) {
+    std::cerr << e.diagnostic(program) << '\n';
+    return static_cast<int>(e.code());
+  } catch (const std::bad_alloc&) {
+    std::cerr << fmt::format("{}: out of memory\n", program);
+    return static_cast<int>(Exit::failed);
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("{}: {}\n", program, e.what());
+    return static_cast<int>(Exit::failed);
+  }
+}
+
+void parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    throw;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    throw;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << app.get_name() << ' ' << rig::version << '\n';
+    throw;
+  }
+}
+
+std::string provenance(std::string_view program, int argc, char** argv) {
+  std::string out = fmt::format("# {} {}", program, rig::version);
+  for (int i = 1; i < argc; ++i) out += ' ' + shell_quote(argv[i]);
+  return out;
+}
+
+CLI::Option* add_precision_option(CLI::App& app, int& precision) {
+  return app.add_option("--precision", precision, "significant digits of numbers (default: shortest text that reads back exactly)")
+      ->check(CLI::Range(1, 17))
+      ->type_name("N");
+}
+
+Input::Input(const std::string& path) {
+  if (path.empty() || path == "-") {
+    in_ = &std::cin;
+    name_ = "<stdin>";
+    return;
+  }
+  file_ = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!*file_) throw Error(Exit::no_input, fmt::format("cannot open '{}': no such file or not readable", path));
+  in_ = file_.get();
+  name_ = path;
+}
+
+Output::Output(const std::string& path) {
+  if (path.empty() || path == "-") {
+    out_ = &std::cout;
+    name_ = "<stdout>";
+    return;
+  }
+  const std::filesystem::path target(path);
+  temp_ = target;
+  temp_ += fmt::format(".tmp{}", ::getpid());
+  file_ = std::make_unique<std::ofstream>(temp_, std::ios::binary | std::ios::trunc);
+  if (!*file_) fail_io(fmt::format("cannot write '{}': the folder does not exist or is not writable", path));
+  out_ = file_.get();
+  name_ = path;
+}
+
+Output::~Output() {
+  if (file_ && !committed_) {
+    file_->close();
+    std::error_code ec;
+    std::filesystem::remove(temp_, ec);
+  }
+}
+
+void Output::commit() {
+  if (!file_) {
+    std::cout.flush();
+    if (!std::cout) fail_io("cannot write the output");
+    return;
+  }
+  file_->close();
+  if (!*file_) fail_io(fmt::format("cannot write '{}'", name_));
+  std::error_code ec;
+  std::filesystem::rename(temp_, name_, ec);
+  if (ec) fail_io(fmt::format("cannot move the output into place at '{}': {}", name_, ec.message()));
+  committed_ = true;
+}
+
+bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }
+bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+std::filesystem::path find_model(const std::string& name_or_path) {
+  namespace fs = std::filesystem;
+  if (fs::is_regular_file(name_or_path)) return name_or_path;
+  const bool bare = name_or_path.find('/') == std::string::npos;
+  if (bare) {
+    std::vector<fs::path> dirs;
+    if (const char* env = std::getenv("RIG_SHARE"); env != nullptr && *env != '\0') dirs.emplace_back(env);
+    dirs.emplace_back(RIG_INSTALL_SHARE_DIR);
+    dirs.emplace_back(RIG_SOURCE_SHARE_DIR);
+    for (const auto& d : dirs) {
+      for (const auto& candidate : {d / name_or_path, d / (name_or_path + ".json")})
+        if (fs::is_regular_file(candidate)) return candidate;
+    }
+  }
+  throw Error(Exit::no_input, fmt::format("cannot find model '{}': not a file, nor a model in share/rig ($RIG_SHARE, {})",
+                                          name_or_path, RIG_INSTALL_SHARE_DIR));
+}
+
+} // namespace rig::io

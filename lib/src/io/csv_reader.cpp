@@ -1,0 +1,215 @@
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <istream>
+
+#include <fmt/format.h>
+
+#include "rig/io/csv.hpp"
+
+namespace rig::io {
+
+namespace {
+
+constexpr std::size_t chunk_bytes = 1u << 20;
+
+// trim blanks and a trailing carriage return around a field
+std::string_view trim(std::string_view s, std::size_t& lead) {
+  lead = 0;
+  while (lead < s.size() && (s[lead] == ' ' || s[lead] == '\t')) ++lead;
+  std::size_t end = s.size();
+  while (end > lead && (s[end - 1] == ' ' || s[end - 1] == '\t' || s[end - 1] == '\r')) --end;
+  return s.substr(lead, end - lead);
+}
+
+std::string list_columns(const std::vector<std::string>& columns) {
+  std::string out;
+  for (const auto& c : columns) {
+    if (!out.empty()) out += ", ";
+    out += c;
+  }
+  return out;
+}
+
+} // namespace
+
+CsvReader::CsvReader(std::istream& in, std::string name) : CsvReader(in, std::move(name), Options{}) {}
+
+CsvReader::CsvReader(std::istream& in, std::string name, Options options)
+    : in_(in), name_(std::move(name)), options_(options), buffer_(chunk_bytes) {
+  // comments and blank lines up to the header
+  std::string_view line;
+  while (read_line(line)) {
+    std::size_t lead = 0;
+    const std::string_view t = trim(line, lead);
+    if (t.empty()) continue;
+    if (t.front() == '#') {
+      comments_.emplace_back(t);
+      continue;
+    }
+    parse_header(line);
+    return;
+  }
+  fail_data("empty input: expected a header line of column names", Where{name_, line_ == 0 ? 1 : line_, 0});
+}
+
+CsvReader::~CsvReader() = default;
+
+// next line of the input, without its newline; false at the end. The view stays valid
+// until the next call.
+bool CsvReader::read_line(std::string_view& line) {
+  if (carry_in_use_) {
+    carry_.clear();
+    carry_in_use_ = false;
+  }
+  for (;;) {
+    const char* base = buffer_.data();
+    const void* nl = std::memchr(base + begin_, '\n', end_ - begin_);
+    if (nl != nullptr) {
+      const auto pos = static_cast<std::size_t>(static_cast<const char*>(nl) - base);
+      ++line_;
+      if (carry_.empty()) {
+        line = std::string_view(base + begin_, pos - begin_);
+      } else {
+        carry_.append(base + begin_, pos - begin_);
+        line = carry_;
+        carry_in_use_ = true;
+      }
+      begin_ = pos + 1;
+      return true;
+    }
+    // keep the partial line, then refill
+    carry_.append(base + begin_, end_ - begin_);
+    begin_ = end_ = 0;
+    if (eof_) {
+      if (carry_.empty()) return false;
+      ++line_;
+      line = carry_;
+      carry_in_use_ = true;
+      return true;
+    }
+    in_.read(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    end_ = static_cast<std::size_t>(in_.gcount());
+    if (in_.bad()) fail_io("cannot read the input", Where{name_, 0, 0});
+    if (end_ < buffer_.size()) eof_ = true;
+  }
+}
+
+void CsvReader::parse_header(std::string_view line) {
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    const std::string_view raw = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    std::size_t lead = 0;
+    const std::string_view name = trim(raw, lead);
+    const std::size_t col = start + lead + 1;
+    if (name.empty())
+      fail_data(fmt::format("empty column name in the header (column {})", columns_.size() + 1), Where{name_, line_, col});
+    if (std::find(columns_.begin(), columns_.end(), name) != columns_.end())
+      fail_data(fmt::format("column '{}' appears twice in the header", name), Where{name_, line_, col});
+    columns_.emplace_back(name);
+    cell_cols_.push_back(col);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  // a header of numbers is data without a header
+  double probe = 0.0;
+  const std::string& first = columns_.front();
+  const auto r = std::from_chars(first.data(), first.data() + first.size(), probe);
+  if (r.ec == std::errc() && r.ptr == first.data() + first.size())
+    fail_data(fmt::format("the first line '{}' looks like numbers: expected a header line of column names", first),
+              Where{name_, line_, 1});
+  values_.assign(columns_.size(), 0.0);
+}
+
+bool CsvReader::next() {
+  std::string_view line;
+  while (read_line(line)) {
+    std::size_t lead = 0;
+    const std::string_view t = trim(line, lead);
+    if (t.empty()) continue;
+    if (t.front() == '#') {
+      comments_.emplace_back(t);
+      continue;
+    }
+    parse_row(line);
+    return true;
+  }
+  return false;
+}
+
+void CsvReader::parse_row(std::string_view line) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  const std::size_t n = columns_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // skip leading blanks, parse, skip trailing blanks, expect ',' or the end
+    const char* cell = p;
+    while (p < end && (*p == ' ' || *p == '\t')) ++p;
+    cell_cols_[i] = static_cast<std::size_t>(p - line.data()) + 1;
+    double v = 0.0;
+    if (p + 1 < end && *p == '+' && p[1] != '-') ++p; // from_chars takes no leading '+'
+    const auto r = std::from_chars(p, end, v);
+    if (r.ec != std::errc()) {
+      const char* stop = p;
+      while (stop < end && *stop != ',') ++stop;
+      std::size_t lead = 0;
+      const std::string_view text = trim(std::string_view(cell, static_cast<std::size_t>(stop - cell)), lead);
+      if (text.empty()) fail_data(fmt::format("empty cell in column '{}': expected a number", columns_[i]), Where{name_, line_, cell_cols_[i]});
+      fail_data(fmt::format("'{}' in column '{}' is not a number", text, columns_[i]), Where{name_, line_, cell_cols_[i]});
+    }
+    if (r.ec == std::errc::result_out_of_range)
+      fail_data(fmt::format("number in column '{}' is out of range", columns_[i]), Where{name_, line_, cell_cols_[i]});
+    p = r.ptr;
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+    if (!options_.allow_nonfinite && !std::isfinite(v))
+      fail_data(fmt::format("{} in column '{}': expected a finite number", std::isnan(v) ? "NaN" : "infinity", columns_[i]),
+                Where{name_, line_, cell_cols_[i]});
+    values_[i] = v;
+    if (i + 1 < n) {
+      if (p >= end)
+        fail_data(fmt::format("row has {} values, expected {} ({})", i + 1, n, list_columns(columns_)),
+                  Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
+      if (*p != ',')
+        fail_data(fmt::format("unexpected text after the number in column '{}': expected ','", columns_[i]),
+                  Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
+      ++p;
+    } else if (p < end) {
+      if (*p == ',')
+        fail_data(fmt::format("row has more than {} values ({})", n, list_columns(columns_)),
+                  Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
+      fail_data(fmt::format("unexpected text after the number in column '{}'", columns_[i]),
+                Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
+    }
+  }
+  if (increasing_) {
+    const double t = values_[*increasing_];
+    if (have_last_ && !(t > last_increasing_))
+      fail_data(fmt::format("'{}' is {} after {}: expected it to increase strictly", columns_[*increasing_], t, last_increasing_),
+                Where{name_, line_, cell_cols_[*increasing_]});
+    last_increasing_ = t;
+    have_last_ = true;
+  }
+}
+
+std::optional<std::size_t> CsvReader::find(std::string_view name) const {
+  const auto it = std::find(columns_.begin(), columns_.end(), name);
+  if (it == columns_.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - columns_.begin());
+}
+
+std::size_t CsvReader::require(std::string_view name) const {
+  if (auto i = find(name)) return *i;
+  fail_data(fmt::format("no column '{}' in the input; it has: {}", name, list_columns(columns_)), Where{name_});
+}
+
+void CsvReader::require_increasing(std::size_t column) { increasing_ = column; }
+
+Where CsvReader::where(std::size_t column) const {
+  return Where{name_, line_, column < cell_cols_.size() ? cell_cols_[column] : 0};
+}
+
+Where CsvReader::where() const { return Where{name_, line_, 0}; }
+
+} // namespace rig::io

@@ -1,0 +1,103 @@
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "rig/io/csv.hpp"
+
+namespace rig::io {
+
+struct CsvWriter::Buffer {
+  fmt::memory_buffer text;
+};
+
+namespace {
+constexpr std::size_t stream_chunk_bytes = 1u << 20;
+
+template <typename Out>
+void format_number(Out out, double value, int precision) {
+  if (value == 0.0) value = 0.0; // print -0 as 0
+  if (precision > 0)
+    fmt::format_to(out, "{:.{}g}", value, precision);
+  else
+    fmt::format_to(out, "{}", value);
+}
+} // namespace
+
+void append_number(std::string& out, double value, int precision) {
+  format_number(std::back_inserter(out), value, precision);
+}
+
+CsvWriter::CsvWriter(std::ostream& out) : CsvWriter(out, Options{}) {}
+
+CsvWriter::CsvWriter(std::ostream& out, Options options)
+    : out_(out), options_(options), buf_(std::make_unique<Buffer>()) {}
+
+CsvWriter::~CsvWriter() = default;
+
+void CsvWriter::comment(std::string_view text) {
+  auto out = std::back_inserter(buf_->text);
+  if (text.empty() || text.front() != '#') fmt::format_to(out, "# ");
+  fmt::format_to(out, "{}\n", text);
+}
+
+void CsvWriter::comments(std::span<const std::string> received, std::string_view provenance) {
+  for (const auto& c : received) comment(c);
+  comment(provenance);
+}
+
+void CsvWriter::header(std::span<const std::string> names) {
+  auto out = std::back_inserter(buf_->text);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i != 0) buf_->text.push_back(',');
+    fmt::format_to(out, "{}", names[i]);
+  }
+  fmt::format_to(out, "\n");
+  columns_ = names.size();
+}
+
+void CsvWriter::header(std::initializer_list<std::string_view> names) {
+  auto out = std::back_inserter(buf_->text);
+  std::size_t i = 0;
+  for (auto n : names) {
+    if (i++ != 0) buf_->text.push_back(',');
+    fmt::format_to(out, "{}", n);
+  }
+  fmt::format_to(out, "\n");
+  columns_ = names.size();
+}
+
+void CsvWriter::row(std::span<const double> values) {
+  auto& text = buf_->text;
+  auto out = std::back_inserter(text);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i != 0) text.push_back(',');
+    format_number(out, values[i], options_.precision);
+  }
+  text.push_back('\n');
+  ++rows_;
+  maybe_flush();
+}
+
+// stream once the held output is large (or always, for interactive pipes)
+void CsvWriter::maybe_flush() {
+  const std::size_t limit = streaming_ ? stream_chunk_bytes : options_.hold_bytes;
+  if (options_.flush_each_row || buf_->text.size() >= limit) {
+    streaming_ = true;
+    write_out();
+    if (options_.flush_each_row) out_.flush();
+  }
+}
+
+void CsvWriter::write_out() {
+  out_.write(buf_->text.data(), static_cast<std::streamsize>(buf_->text.size()));
+  buf_->text.clear();
+  if (!out_) fail_io("cannot write the output");
+}
+
+void CsvWriter::finish() {
+  write_out();
+  out_.flush();
+  if (!out_) fail_io("cannot write the output");
+}
+
+} // namespace rig::io

@@ -1,0 +1,7 @@
+target_sources(rig PRIVATE
+  src/io/error.cpp
+  src/io/csv_reader.cpp
+  src/io/csv_writer.cpp
+  src/io/table.cpp
+  src/io/json.cpp
+  src/io/cli.cpp)

@@ -1,0 +1,30 @@
+# The suite (DESIGN.md, Tests): unit tests per module, golden-file CLI cases, man pages.
+find_package(doctest REQUIRED)
+
+foreach(module io traj control kin sim plot bus ota firmware)
+  include(unit/${module}/tests.cmake OPTIONAL)
+endforeach()
+
+# the golden-file runner, and one CTest per case file
+add_executable(rig-cli-test cli/rig-cli-test.cpp)
+target_link_libraries(rig-cli-test PRIVATE fmt::fmt)
+set_target_properties(rig-cli-test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+set(rig_test_env "RIG_SHARE=${CMAKE_SOURCE_DIR}/share/rig" "RIG_BIN=${CMAKE_BINARY_DIR}/bin" "RIG_SOURCE=${CMAKE_SOURCE_DIR}")
+
+get_property(rig_programs GLOBAL PROPERTY RIG_PROGRAMS)
+foreach(program IN LISTS rig_programs)
+  file(GLOB cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/${program}/*.case)
+  foreach(case IN LISTS cases)
+    get_filename_component(case_name ${case} NAME_WE)
+    add_test(NAME cli.${program}.${case_name} COMMAND rig-cli-test ${case})
+    set_tests_properties(cli.${program}.${case_name} PROPERTIES ENVIRONMENT "${rig_test_env}")
+  endforeach()
+  # the man page: mandoc lint, and its EXAMPLES run
+  set(page ${CMAKE_SOURCE_DIR}/man/man1/${program}.1)
+  find_program(MANDOC mandoc)
+  if(MANDOC)
+    add_test(NAME man.${program}.lint COMMAND ${MANDOC} -T lint -W warning ${page})
+  endif()
+  add_test(NAME man.${program}.examples COMMAND rig-cli-test --man-examples ${page})
+  set_tests_properties(man.${program}.examples PROPERTIES ENVIRONMENT "${rig_test_env}")
+endforeach()

@@ -1,0 +1,307 @@
+// rig-cli-test: runs one golden-file case (tests/cli/README.md), or the EXAMPLES of a man page.
+//   rig-cli-test CASE.case
+//   rig-cli-test --man-examples PAGE.1
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Case {
+  std::string command;
+  int exit_status = 0;
+  std::optional<std::string> stderr_pattern;
+  std::optional<double> tolerance;
+  bool ignore_comments = false;
+  std::string stdin_text;
+  std::optional<std::string> stdout_text;
+  std::optional<fs::path> stdout_file;
+  std::vector<std::string> checks;
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("cannot read {}", p.string()));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+[[noreturn]] void bad_case(const fs::path& file, int line, const std::string& what) {
+  throw std::runtime_error(fmt::format("{}:{}: {}", file.string(), line, what));
+}
+
+// key: value lines; a value "<<END" takes the following lines up to a line "END"
+Case parse_case(const fs::path& file) {
+  std::istringstream in(read_file(file));
+  Case c;
+  std::string line;
+  int n = 0;
+  const fs::path dir = file.parent_path();
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] == '#') continue;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) bad_case(file, n, "expected 'key: value'");
+    const std::string key = line.substr(0, colon);
+    std::string value = line.substr(colon + 1);
+    if (!value.empty() && value[0] == ' ') value.erase(0, 1);
+    if (value.rfind("<<", 0) == 0) {
+      const std::string end = value.substr(2);
+      std::string block, l;
+      bool closed = false;
+      while (std::getline(in, l)) {
+        ++n;
+        if (l == end) {
+          closed = true;
+          break;
+        }
+        block += l + "\n";
+      }
+      if (!closed) bad_case(file, n, fmt::format("block not closed by a line '{}'", end));
+      value = block;
+    }
+    if (key == "command") c.command = value;
+    else if (key == "exit") c.exit_status = std::stoi(value);
+    else if (key == "stderr") c.stderr_pattern = value;
+    else if (key == "tolerance") c.tolerance = std::stod(value);
+    else if (key == "ignore-comments") c.ignore_comments = (value == "yes" || value == "true");
+    else if (key == "stdin") c.stdin_text = value;
+    else if (key == "stdin-file") c.stdin_text = read_file(dir / value);
+    else if (key == "stdout") c.stdout_text = value;
+    else if (key == "stdout-file") c.stdout_file = dir / value;
+    else if (key == "check") c.checks.push_back(value);
+    else bad_case(file, n, fmt::format("unknown key '{}'", key));
+  }
+  if (c.command.empty()) bad_case(file, n, "no 'command:'");
+  return c;
+}
+
+// runs a bash script in dir, returning its exit status
+int run_shell(const fs::path& dir, const std::string& script) {
+  const fs::path script_file = dir / ".script.sh";
+  std::ofstream(script_file) << script;
+  const std::string cmd = fmt::format("cd '{}' && bash '{}'", dir.string(), script_file.string());
+  const int status = std::system(cmd.c_str());
+  if (status == -1) throw std::runtime_error("cannot start bash");
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+fs::path make_temp_dir() {
+  std::string templ = (fs::temp_directory_path() / "rig-cli-XXXXXX").string();
+  if (mkdtemp(templ.data()) == nullptr) throw std::runtime_error("cannot make a temporary folder");
+  return templ;
+}
+
+void set_environment(const fs::path& case_dir) {
+  if (const char* bin = std::getenv("RIG_BIN")) {
+    const char* path = std::getenv("PATH");
+    ::setenv("PATH", fmt::format("{}:{}", bin, path != nullptr ? path : "/usr/bin:/bin").c_str(), 1);
+  }
+  ::setenv("CASE_DIR", fs::absolute(case_dir).c_str(), 1);
+  ::setenv("LC_ALL", "C", 1);
+}
+
+std::vector<std::string> split_lines(const std::string& text, bool drop_comments) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string l;
+  while (std::getline(in, l)) {
+    if (drop_comments && !l.empty() && l[0] == '#') continue;
+    out.push_back(l);
+  }
+  return out;
+}
+
+std::vector<std::string> split_tokens(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : line) {
+    if (ch == ',' || ch == ' ' || ch == '\t') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+bool as_number(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+// compares stdout with the expected text; returns "" or a description of the first difference
+std::string compare(const std::string& got, const std::string& want, const Case& c) {
+  const auto g = split_lines(got, c.ignore_comments);
+  const auto w = split_lines(want, c.ignore_comments);
+  for (std::size_t i = 0; i < std::max(g.size(), w.size()); ++i) {
+    if (i >= g.size()) return fmt::format("output ends at line {}; expected:\n  {}", i + 1, w[i]);
+    if (i >= w.size()) return fmt::format("output has extra line {}:\n  {}", i + 1, g[i]);
+    if (g[i] == w[i]) continue;
+    if (!c.tolerance) return fmt::format("line {} differs:\n  got:      {}\n  expected: {}", i + 1, g[i], w[i]);
+    const auto gt = split_tokens(g[i]);
+    const auto wt = split_tokens(w[i]);
+    if (gt.size() != wt.size())
+      return fmt::format("line {} has {} fields, expected {}:\n  got:      {}\n  expected: {}", i + 1, gt.size(), wt.size(), g[i], w[i]);
+    for (std::size_t k = 0; k < gt.size(); ++k) {
+      double a = 0, b = 0;
+      if (gt[k] == wt[k]) continue;
+      if (as_number(gt[k], a) && as_number(wt[k], b)) {
+        if (std::fabs(a - b) <= *c.tolerance * std::max(1.0, std::fabs(b))) continue;
+        return fmt::format("line {} field {}: {} differs from {} by {:g} (tolerance {:g}):\n  got:      {}\n  expected: {}", i + 1,
+                           k + 1, a, b, std::fabs(a - b), *c.tolerance, g[i], w[i]);
+      }
+      return fmt::format("line {} field {}: '{}', expected '{}'", i + 1, k + 1, gt[k], wt[k]);
+    }
+  }
+  return {};
+}
+
+int run_case(const fs::path& file) {
+  const Case c = parse_case(file);
+  set_environment(file.parent_path());
+  const fs::path dir = make_temp_dir();
+  std::ofstream(dir / ".stdin", std::ios::binary) << c.stdin_text;
+  const int status = run_shell(dir, fmt::format("( {}\n) < .stdin > .stdout 2> .stderr\n", c.command));
+  const std::string out = read_file(dir / ".stdout");
+  const std::string err = read_file(dir / ".stderr");
+  std::vector<std::string> failures;
+  if (status != c.exit_status) failures.push_back(fmt::format("exit status {}, expected {}", status, c.exit_status));
+  if (c.stderr_pattern) {
+    if (!std::regex_search(err, std::regex(*c.stderr_pattern, std::regex::ECMAScript)))
+      failures.push_back(fmt::format("stderr does not match /{}/", *c.stderr_pattern));
+  } else if (c.exit_status == 0 && !err.empty()) {
+    failures.push_back("stderr is not empty");
+  }
+  if (c.stdout_file) {
+    if (std::getenv("RIG_UPDATE_GOLDEN") != nullptr && status == c.exit_status) {
+      std::ofstream(*c.stdout_file, std::ios::binary) << out;
+      std::cerr << "updated " << c.stdout_file->string() << "\n";
+    } else if (auto d = compare(out, read_file(*c.stdout_file), c); !d.empty()) {
+      failures.push_back("stdout: " + d);
+    }
+  }
+  if (c.stdout_text) {
+    if (auto d = compare(out, *c.stdout_text, c); !d.empty()) failures.push_back("stdout: " + d);
+  }
+  for (const auto& check : c.checks) {
+    if (run_shell(dir, check + "\n") != 0) failures.push_back(fmt::format("check failed: {}", check));
+  }
+  std::cout << "$ " << c.command << "\n";
+  if (failures.empty()) {
+    std::cout << "ok\n";
+    fs::remove_all(dir);
+    return 0;
+  }
+  for (const auto& f : failures) std::cout << "FAIL: " << f << "\n";
+  std::cout << "--- stderr\n" << err << "--- stdout (first 2000 bytes)\n" << out.substr(0, 2000) << "\n(kept in " << dir.string() << ")\n";
+  return 1;
+}
+
+// roff escapes that appear in example commands
+std::string unescape_roff(std::string s) {
+  static const std::vector<std::pair<std::string, std::string>> table = {
+      {"\\(aq", "'"}, {"\\(dq", "\""}, {"\\(ti", "~"}, {"\\(ha", "^"}, {"\\(ga", "`"}, {"\\-", "-"}, {"\\&", ""}, {"\\e", "\\"}, {"\\\\", "\\"}};
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    bool hit = false;
+    for (const auto& [from, to] : table) {
+      if (s.compare(i, from.size(), from) == 0) {
+        out += to;
+        i += from.size();
+        hit = true;
+        break;
+      }
+    }
+    if (!hit) out += s[i++];
+  }
+  return out;
+}
+
+// the commands ("$ " lines, with "\" continuations) of the EXAMPLES section's display blocks
+std::vector<std::string> man_examples(const fs::path& page) {
+  std::istringstream in(read_file(page));
+  std::string line;
+  bool in_section = false, in_display = false;
+  std::vector<std::string> commands;
+  std::string pending;
+  while (std::getline(in, line)) {
+    if (line.rfind(".SH", 0) == 0) {
+      in_section = line.find("EXAMPLES") != std::string::npos;
+      continue;
+    }
+    if (!in_section) continue;
+    if (line.rfind(".EX", 0) == 0 || line.rfind(".nf", 0) == 0) in_display = true;
+    else if (line.rfind(".EE", 0) == 0 || line.rfind(".fi", 0) == 0) in_display = false;
+    else if (in_display) {
+      std::string text = unescape_roff(line);
+      if (!pending.empty()) {
+        pending += "\n" + text;
+      } else if (text.rfind("$ ", 0) == 0) {
+        pending = text.substr(2);
+      } else {
+        continue;
+      }
+      if (!pending.empty() && pending.back() == '\\') continue;
+      commands.push_back(pending);
+      pending.clear();
+    }
+  }
+  return commands;
+}
+
+int run_man_examples(const fs::path& page) {
+  const auto commands = man_examples(page);
+  if (commands.empty()) {
+    std::cout << "FAIL: " << page.string() << " has no commands ('$ ' lines in .EX blocks) under EXAMPLES\n";
+    return 1;
+  }
+  set_environment(page.parent_path());
+  const fs::path dir = make_temp_dir();
+  std::string body = "set -e -o pipefail\n";
+  for (const auto& c : commands) {
+    std::string q = "'";
+    for (char ch : "$ " + c) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    body += "echo " + q + "'\n" + c + "\n";
+  }
+  const int status = run_shell(dir, body);
+  std::cout << commands.size() << " example commands from " << page.string() << (status == 0 ? ": ok\n" : ": FAIL\n");
+  if (status == 0) fs::remove_all(dir);
+  else std::cout << "(kept in " << dir.string() << ")\n";
+  return status == 0 ? 0 : 1;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc == 3 && std::string(argv[1]) == "--man-examples") return run_man_examples(argv[2]);
+    if (argc == 2) return run_case(argv[1]);
+    std::cerr << "usage: rig-cli-test CASE.case | rig-cli-test --man-examples PAGE.1\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "rig-cli-test: " << e.what() << "\n";
+    return 1;
+  }
+}
