@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs the whole suite twice (DESIGN.md, Tests): an optimized build, then a
+# debug build under AddressSanitizer and UndefinedBehaviorSanitizer.
+# usage: scripts/test.sh [--fast]   (--fast: the optimized build only)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+
+bash scripts/setup.sh build
+(cd build && ctest --output-on-failure -j "$jobs")
+
+if [ "${1:-}" != "--fast" ]; then
+  bash scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DRIG_SANITIZE=ON -DRIG_BENCH=OFF
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  (cd build-asan && ctest --output-on-failure -j "$jobs")
+fi
