@@ -10,7 +10,8 @@ bash scripts/setup.sh build
 (cd build && ctest --output-on-failure -j "$jobs")
 
 if [ "${1:-}" != "--fast" ]; then
-  bash scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DRIG_SANITIZE=ON -DRIG_BENCH=OFF
+  # -O1 keeps Eigen-heavy tests quick under the sanitizers; assertions stay on (no NDEBUG)
+  bash scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" -DRIG_SANITIZE=ON -DRIG_BENCH=OFF
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   (cd build-asan && ctest --output-on-failure -j "$jobs")
 fi
