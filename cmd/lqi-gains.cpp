@@ -1,0 +1,59 @@
+// lqi-gains: LQR/LQI gains, Riccati solvers and ZOH discretization (man lqi-gains).
+#include <iostream>
+
+#include "rig/control/commands.hpp"
+#include "rig/io/cli.hpp"
+
+int main(int argc, char** argv) {
+  std::ios::sync_with_stdio(false);
+  return rig::io::run_program("lqi-gains", [&] {
+    CLI::App app{"lqi-gains: LQR/LQI gains, CARE/DARE solvers and ZOH discretization"};
+    app.footer(R"(examples:
+  lqi-gains design airsat-lqi > gains.json           the thesis's Airsat LQI design
+  lqi-gains design --plant airsat --format header    the same gains as a C header
+  lqi-gains design airsat-lqi --dt 0.1               its discrete design (ZOH, 10 Hz)
+  lqi-gains care problem.json                        a bare CARE (rig.riccati/1: A, B, Q, R, N)
+  lqi-gains c2d --dt 0.01 model.json                 ZOH of a rig.lti/1 model (A, B)
+exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing file, 74 I/O error)");
+    app.require_subcommand(0, 1);
+    rig::control::DesignOptions design;
+    rig::control::RiccatiOptions care, dare;
+    rig::control::C2dOptions c2d;
+    int precision = 0;
+    rig::io::add_precision_option(app, precision);
+    // the top level alone with --plant designs that plant's default (lqi-gains --plant airsat)
+    app.add_option("--plant", design.plant, "design this plant's default LQI (as 'design --plant')")->type_name("NAME");
+
+    auto* d = app.add_subcommand("design", "solve a design document (rig.design/1) into gains (rig.gains/1)");
+    d->add_option("document", design.document, "design document, path or name in share/rig (e.g. airsat-lqi)")->type_name("DESIGN");
+    d->add_option("--plant", design.plant, "the plant, a name in share/rig or a model file; alone: its default design")
+        ->type_name("NAME");
+    d->add_option("--dt", design.dt_s, "sample period in s for a discrete design (0: continuous)")->type_name("S");
+    d->add_option("--integral-scale", design.integral_scale, "multiply K_integral by K after the solve (default 1)")
+        ->type_name("K");
+    d->add_option("--format", design.format, "json (rig.gains/1) or header (C)")->check(CLI::IsMember({"json", "header"}));
+    d->add_option("--prefix", design.prefix, "C identifier prefix for --format header (default PLANT_)")->type_name("ID");
+    d->add_option("-o,--output", design.output, "output file (default stdout)")->type_name("FILE");
+
+    auto* c = app.add_subcommand("care", "solve A'X + XA - (XB+N) R^-1 (B'X+N') + Q = 0 (rig.riccati/1 in)");
+    c->add_option("problem", care.input, "problem file (default stdin)")->type_name("FILE");
+    c->add_option("-o,--output", care.output, "output file (default stdout)")->type_name("FILE");
+    auto* q = app.add_subcommand("dare", "solve A'XA - X - (A'XB+N)(R+B'XB)^-1(B'XA+N') + Q = 0 (rig.riccati/1 in)");
+    q->add_option("problem", dare.input, "problem file (default stdin)")->type_name("FILE");
+    q->add_option("-o,--output", dare.output, "output file (default stdout)")->type_name("FILE");
+    auto* z = app.add_subcommand("c2d", "ZOH discretization of a rig.lti/1 model (A, B)");
+    z->add_option("model", c2d.input, "model file (default stdin)")->type_name("FILE");
+    z->add_option("--dt", c2d.dt_s, "sample period in s (default: the model's dt)")->type_name("S")->check(CLI::PositiveNumber);
+    z->add_option("-o,--output", c2d.output, "output file (default stdout)")->type_name("FILE");
+    for (auto* sub : {d, c, q, z}) rig::io::add_precision_option(*sub, precision);
+
+    rig::io::parse(app, argc, argv);
+    const std::string prov = rig::io::provenance("lqi-gains", argc, argv);
+    design.precision = care.precision = dare.precision = c2d.precision = precision;
+    if (c->parsed()) return rig::control::run_care(care, prov);
+    if (q->parsed()) return rig::control::run_dare(dare, prov);
+    if (z->parsed()) return rig::control::run_c2d(c2d, prov);
+    if (d->parsed() || !design.plant.empty()) return rig::control::run_design(design, prov);
+    throw CLI::CallForHelp();
+  });
+}

@@ -1,0 +1,50 @@
+#pragma once
+// The design document (rig.design/1) and the gains it gives (rig.gains/1).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rig/control/json_out.hpp"
+#include "rig/control/plant.hpp"
+#include "rig/control/riccati.hpp"
+#include "rig/io/json.hpp"
+
+namespace rig::control {
+
+//! What to design: the plant, the weights, the outputs to integrate and the time domain.
+struct Design {
+  Plant plant;
+  std::vector<std::string> integrated;   //!< outputs (or states) whose error is integrated; empty = plain LQR
+  Eigen::MatrixXd C_integrated;          //!< the rows of C selecting them
+  Eigen::MatrixXd Q, R, N;               //!< weights of the (augmented) state and the inputs
+  std::optional<double> dt_s;            //!< discrete design when set
+  std::string discretization = "zoh";    //!< with dt: "zoh" (weights taken as discrete) or "lqrd" (cost by Van Loan)
+  double integral_scale = 1.0;           //!< multiplies K_integral after the solve (explicit; default none)
+  std::string source;                    //!< the document's name
+};
+
+//! Reads a rig.design/1 document; data errors name the member and the expectation.
+Design read_design(const io::Document& doc);
+//! The default design of a plant: the document "<plant>-lqi" in share/rig with its plant replaced.
+Design default_design(const Plant& plant);
+
+//! The designed gains and how they were found.
+struct Gains {
+  std::string plant, method;
+  std::optional<double> dt_s;
+  std::vector<std::string> states, inputs, integrated;
+  Eigen::MatrixXd A, B, Q, R, N;         //!< the problem solved (augmented, discretized)
+  RiccatiSolution solution;              //!< X, K (of the solve), poles, residual
+  Eigen::MatrixXd K_state, K_integral;   //!< K_integral scaled by integral_scale
+  double integral_scale = 1.0;
+};
+
+//! Solves a design: LQR or LQI, continuous or discrete.
+Gains design_gains(const Design& d);
+
+//! The rig.gains/1 document of a design.
+OrderedJson gains_json(const Gains& g, const std::string& generator);
+//! The gains as a C header for the boards (arrays of RIG_GAINS_SCALAR, float by default).
+std::string gains_header(const Gains& g, const std::string& generator, const std::string& prefix);
+
+} // namespace rig::control

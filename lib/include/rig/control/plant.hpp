@@ -1,0 +1,35 @@
+#pragma once
+// Plants by name or document: the Airsat double integrator, the wheel-legged robot's
+// non-rigid joint, or any A, B, C given as matrices.
+#include <string>
+
+#include "rig/control/lti.hpp"
+#include "rig/io/json.hpp"
+
+namespace rig::control {
+
+//! A continuous plant and where it came from.
+struct Plant {
+  std::string name;   //!< "airsat", "joint", or the name the document gives
+  StateSpace model;   //!< continuous time; states, inputs and outputs named
+  io::Json limits;    //!< the model's "limits" member, if any (for Bryson defaults)
+};
+
+//! The Airsat 3-DOF body (thesis section 4.2.4, Appendix A lines 231-245): states x, y, theta,
+//! vx, vy, omega (world frame); inputs Fx, Fy (world frame, N) and tau (N m); outputs x, y, theta.
+StateSpace airsat_model(double mass_kg, double inertia_kgm2);
+
+//! The non-rigid joint of the wheel-legged robot (paper 001, section 2.4, Tables 3 and 4).
+struct JointParameters {
+  double R_ohm, k_Nm_per_sqrtW, Bv_Nms;  //!< motor: resistance, motor constant, viscous friction
+  double K_Nm_per_rad, B_Nms_per_rad, J_kgm2; //!< joint: spring, damper, link inertia
+};
+StateSpace joint_model(const JointParameters& p);
+
+//! A plant from a model document (rig.model/1 with name airsat or joint, or a rig.lti/1 with
+//! A, B, C), found by name in share/rig or by path.
+Plant load_plant(const std::string& name_or_path);
+//! A plant from a JSON value of a design document: a name/path string, or an object with A, B, C.
+Plant plant_from_json(const io::Document& doc, const io::Json& value, const std::string& path);
+
+} // namespace rig::control

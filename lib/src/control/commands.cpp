@@ -1,0 +1,128 @@
+// The subcommands of lqi-gains: read, solve, write; nothing is written until the solve succeeds.
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "rig/control/commands.hpp"
+#include "rig/control/design.hpp"
+#include "rig/control/zoh.hpp"
+#include "rig/io/cli.hpp"
+
+namespace rig::control {
+
+namespace {
+
+using io::Document;
+using io::Json;
+
+void write(const std::string& output, OrderedJson doc, int precision) {
+  round_numbers(doc, precision);
+  io::Output out(output);
+  write_document(out.stream(), doc);
+  out.commit();
+}
+
+Document read_input(const std::string& input) {
+  io::Input in(input);
+  return io::read_json(in.stream(), in.name());
+}
+
+std::string generator(const std::string& provenance) {
+  return provenance.rfind("# ", 0) == 0 ? provenance.substr(2) : provenance;
+}
+
+int run_riccati(const RiccatiOptions& o, const std::string& provenance, bool discrete) {
+  const Document doc = read_input(o.input);
+  io::require_schema(doc, "rig.riccati/1");
+  const Json& j = doc.json;
+  RiccatiProblem p;
+  p.A = io::matrix(doc, io::member(doc, j, "A", ""), "/A");
+  p.B = io::matrix(doc, io::member(doc, j, "B", ""), "/B");
+  p.Q = io::matrix(doc, io::member(doc, j, "Q", ""), "/Q");
+  p.R = io::matrix(doc, io::member(doc, j, "R", ""), "/R");
+  if (j.contains("N")) p.N = io::matrix(doc, j["N"], "/N");
+  const RiccatiSolution s = discrete ? dare(p, Where{doc.name}) : care(p, Where{doc.name});
+  OrderedJson out;
+  out["schema"] = "rig.riccati-solution/1";
+  out["equation"] = discrete ? "dare" : "care";
+  out["method"] = s.method;
+  out["X"] = rows_json(s.X);
+  out["K"] = rows_json(s.K);
+  out["poles"] = complex_json(s.poles);
+  out["residual"] = s.residual;
+  out["iterations"] = s.iterations;
+  out["refinements"] = s.refinements;
+  out["generator"] = generator(provenance);
+  write(o.output, std::move(out), o.precision);
+  return 0;
+}
+
+} // namespace
+
+int run_design(const DesignOptions& o, const std::string& provenance) {
+  if (o.format != "json" && o.format != "header")
+    fail_usage(fmt::format("--format {}: expected json or header", o.format));
+  Design d;
+  if (!o.document.empty()) {
+    io::Document doc = io::load_json(io::find_model(o.document).string());
+    doc.name = o.document; // diagnostics and output name the document as the user did
+    d = read_design(doc);
+    if (!o.plant.empty()) d.plant = load_plant(o.plant);
+  } else if (!o.plant.empty()) {
+    d = default_design(load_plant(o.plant));
+  } else {
+    fail_usage("design: give a design document or --plant NAME");
+  }
+  if (o.dt_s) {
+    if (!(*o.dt_s >= 0) || !std::isfinite(*o.dt_s)) fail_usage(fmt::format("--dt {}: expected a sample period >= 0 s", *o.dt_s));
+    if (*o.dt_s > 0) d.dt_s = *o.dt_s;
+    else d.dt_s.reset();
+  }
+  if (o.integral_scale) d.integral_scale = *o.integral_scale;
+  const Gains g = design_gains(d);
+  if (o.format == "header") {
+    io::Output out(o.output);
+    out.stream() << gains_header(g, generator(provenance), o.prefix);
+    out.commit();
+    return 0;
+  }
+  OrderedJson doc = gains_json(g, generator(provenance));
+  doc["design"] = d.source.empty() ? OrderedJson(nullptr) : OrderedJson(d.source);
+  write(o.output, std::move(doc), o.precision);
+  return 0;
+}
+
+int run_care(const RiccatiOptions& o, const std::string& provenance) { return run_riccati(o, provenance, false); }
+int run_dare(const RiccatiOptions& o, const std::string& provenance) { return run_riccati(o, provenance, true); }
+
+int run_c2d(const C2dOptions& o, const std::string& provenance) {
+  const Document doc = read_input(o.input);
+  io::require_schema(doc, "rig.lti/1");
+  const Json& j = doc.json;
+  const Eigen::MatrixXd A = io::matrix(doc, io::member(doc, j, "A", ""), "/A");
+  const Eigen::MatrixXd B = io::matrix(doc, io::member(doc, j, "B", ""), "/B");
+  double dt = 0;
+  if (o.dt_s) dt = *o.dt_s;
+  else if (j.contains("dt") && !j["dt"].is_null()) dt = io::number(doc, j["dt"], "/dt");
+  else fail_usage("c2d: no sample period: give --dt or \"dt\" in the model");
+  Discretized z;
+  try {
+    z = c2d_zoh(A, B, dt);
+  } catch (const Error& e) {
+    throw Error(e.code(), e.message(), Where{doc.name});
+  }
+  OrderedJson out;
+  out["schema"] = "rig.lti/1";
+  out["A"] = rows_json(z.Ad);
+  out["B"] = rows_json(z.Bd);
+  if (j.contains("C")) out["C"] = OrderedJson::parse(j["C"].dump());
+  if (j.contains("D")) out["D"] = OrderedJson::parse(j["D"].dump());
+  out["dt"] = dt;
+  out["discretization"] = "zoh";
+  out["generator"] = generator(provenance);
+  write(o.output, std::move(out), o.precision);
+  return 0;
+}
+
+} // namespace rig::control

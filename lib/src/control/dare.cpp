@@ -1,0 +1,121 @@
+// DARE by the structured doubling algorithm (SDA; Chu, Fan, Lin 2005), then Newton (Hewer)
+// refinement.
+//
+// Why this route: like the CARE, the Schur-vector method needs an ordered Schur/QZ form Eigen
+// lacks. SDA works on the symplectic pencil's structure directly with one LU per step, needs no
+// inverse of A (unlike the sign function of the Cayley transform), and converges quadratically
+// when no eigenvalue lies on the unit circle. Newton steps (each a Stein equation) then polish X.
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include "rig/control/lti.hpp"
+#include "rig/control/lyapunov.hpp"
+#include "rig/control/riccati.hpp"
+
+namespace rig::control {
+
+namespace {
+
+using Eigen::MatrixXd;
+
+double residual_norm(const RiccatiProblem& p, const MatrixXd& X, double* relative) {
+  const MatrixXd S = p.A.transpose() * X * p.B + p.N;
+  const MatrixXd W = p.R + p.B.transpose() * X * p.B;
+  const MatrixXd quad = S * W.ldlt().solve(S.transpose());
+  const MatrixXd AXA = p.A.transpose() * X * p.A;
+  const MatrixXd res = AXA - X - quad + p.Q;
+  const double r = res.norm();
+  const double denom = p.Q.norm() + AXA.norm() + X.norm() + quad.norm();
+  *relative = denom > 0 ? r / denom : r;
+  return r;
+}
+
+MatrixXd gain(const RiccatiProblem& p, const MatrixXd& X) {
+  const MatrixXd W = p.R + p.B.transpose() * X * p.B;
+  return W.ldlt().solve(p.B.transpose() * X * p.A + p.N.transpose());
+}
+
+} // namespace
+
+RiccatiSolution dare(RiccatiProblem p, const Where& where) {
+  validate(p, where);
+  const Eigen::Index n = p.A.rows();
+
+  if (const auto bad = uncontrollable_modes(p.A, p.B, true, false); !bad.empty())
+    fail_operation(fmt::format("no stabilizing solution: (A, B) is not stabilizable, the mode at {}{:+}i (|lambda| = {:.6g}) "
+                               "cannot be moved by B (PBH margin {:.3g})",
+                               bad.front().eigenvalue.real(), bad.front().eigenvalue.imag(), std::abs(bad.front().eigenvalue),
+                               bad.front().margin));
+
+  // remove the cross term: A_r = A - B R^-1 N', Q_r = Q - N R^-1 N', G = B R^-1 B'
+  const Eigen::LLT<MatrixXd> llt(p.R);
+  const MatrixXd LiBt = llt.matrixL().solve(p.B.transpose());
+  const MatrixXd LiNt = llt.matrixL().solve(p.N.transpose());
+  MatrixXd Ak = p.A - LiBt.transpose() * LiNt;
+  MatrixXd H = p.Q - LiNt.transpose() * LiNt;
+  MatrixXd G = LiBt.transpose() * LiBt;
+  H = 0.5 * (H + H.transpose()).eval();
+
+  // doubling: W = I + G H; A <- A W^-1 A; G <- G + A W^-1 G A'; H <- H + A' H W^-1 A
+  RiccatiSolution sol;
+  const MatrixXd I = MatrixXd::Identity(n, n);
+  bool converged = false;
+  for (sol.iterations = 1; sol.iterations <= 100; ++sol.iterations) {
+    const Eigen::PartialPivLU<MatrixXd> lu(I + G * H);
+    const MatrixXd V1 = lu.solve(Ak);
+    const MatrixXd V2 = lu.solve(G);
+    MatrixXd Hn = H + Ak.transpose() * H * V1;
+    MatrixXd Gn = G + Ak * V2 * Ak.transpose();
+    Ak = (Ak * V1).eval();
+    Hn = 0.5 * (Hn + Hn.transpose()).eval();
+    Gn = 0.5 * (Gn + Gn.transpose()).eval();
+    if (!Hn.allFinite() || !Gn.allFinite() || !Ak.allFinite()) break;
+    const double delta = (Hn - H).norm() / std::max(Hn.norm(), std::numeric_limits<double>::min());
+    H.swap(Hn);
+    G.swap(Gn);
+    if (delta < 1e-15 * static_cast<double>(n) || Ak.norm() < 1e-300) {
+      converged = true;
+      break;
+    }
+  }
+  if (!converged)
+    fail_operation("no stabilizing solution: the symplectic pencil has eigenvalues on (or too near) the unit circle");
+  MatrixXd X = H;
+
+  // Newton refinement: (A - B K)' D (A - B K) - D = -Res(X), kept while it helps
+  double rel = 0.0;
+  double res = residual_norm(p, X, &rel);
+  for (int k = 0; k < 6 && rel > 1e-16; ++k) {
+    const MatrixXd Acl = p.A - p.B * gain(p, X);
+    MatrixXd D;
+    if (!solve_stein(Acl, -dare_residual(p, X), D)) break;
+    MatrixXd X1 = X + D;
+    X1 = 0.5 * (X1 + X1.transpose()).eval();
+    double rel1 = 0.0;
+    const double res1 = residual_norm(p, X1, &rel1);
+    if (!(res1 < res)) break;
+    const bool small_gain = res1 > 0.5 * res;
+    X.swap(X1);
+    res = res1;
+    rel = rel1;
+    ++sol.refinements;
+    if (small_gain) break;
+  }
+
+  sol.X = X;
+  sol.K = gain(p, X);
+  sol.poles = sorted_eigenvalues(p.A - p.B * sol.K);
+  sol.residual = rel;
+  sol.method = "dare-sda-newton";
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(std::abs(sol.poles(i)) < 1.0))
+      fail_operation(fmt::format("no stabilizing solution: the closed loop keeps the pole {}{:+}i with |z| = {:.6g} (pencil "
+                                 "eigenvalues on or near the unit circle)",
+                                 sol.poles(i).real(), sol.poles(i).imag(), std::abs(sol.poles(i))));
+  return sol;
+}
+
+} // namespace rig::control
