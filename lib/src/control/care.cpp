@@ -17,23 +17,13 @@
 #include "rig/control/lti.hpp"
 #include "rig/control/lyapunov.hpp"
 #include "rig/control/riccati.hpp"
+#include "residual.hpp"
 
 namespace rig::control {
 
 namespace {
 
 using Eigen::MatrixXd;
-
-double residual_norm(const RiccatiProblem& p, const MatrixXd& X, double* relative) {
-  const MatrixXd S = X * p.B + p.N;
-  const MatrixXd quad = S * p.R.llt().solve(S.transpose());
-  const MatrixXd AX = p.A.transpose() * X;
-  const MatrixXd res = AX + AX.transpose() - quad + p.Q;
-  const double r = res.norm();
-  const double denom = p.Q.norm() + 2.0 * AX.norm() + quad.norm();
-  *relative = denom > 0 ? r / denom : r;
-  return r;
-}
 
 // the sign of H by the scaled Newton iteration Z <- (Z/c + c Z^-1)/2; false if it fails
 bool matrix_sign(MatrixXd& Z, int& iterations) {
@@ -101,29 +91,25 @@ RiccatiSolution care(RiccatiProblem p, const Where& where) {
   X = 0.5 * (X + X.transpose()).eval();
 
   // Newton refinement: (A - G X)' D + D (A - G X) = -Res(X), kept while it helps
-  double rel = 0.0;
-  double res = residual_norm(p, X, &rel);
-  for (int k = 0; k < 6 && rel > 1e-16; ++k) {
+  detail::Residual r = detail::care_residual_ext(p, X);
+  for (int k = 0; k < 8 && r.relative > 0; ++k) {
     const MatrixXd Ak = Ar - G * X;
     MatrixXd D;
-    if (!solve_lyapunov(Ak, -care_residual(p, X), D)) break;
+    if (!solve_lyapunov(Ak, -r.matrix, D)) break;
     MatrixXd X1 = X + D;
     X1 = 0.5 * (X1 + X1.transpose()).eval();
-    double rel1 = 0.0;
-    const double res1 = residual_norm(p, X1, &rel1);
-    if (!(res1 < res)) break;
-    const bool small_gain = res1 > 0.5 * res;
+    detail::Residual r1 = detail::care_residual_ext(p, X1);
+    if (!(r1.norm < r.norm)) break;
     X.swap(X1);
-    res = res1;
-    rel = rel1;
+    r = std::move(r1);
     ++sol.refinements;
-    if (small_gain) break;
+    if (D.norm() <= 1e-16 * X.norm()) break; // the step no longer changes X
   }
 
   sol.X = X;
   sol.K = p.R.llt().solve(p.B.transpose() * X + p.N.transpose());
   sol.poles = sorted_eigenvalues(p.A - p.B * sol.K);
-  sol.residual = rel;
+  sol.residual = r.relative;
   sol.method = "care-sign-newton";
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(sol.poles(i).real() < 0))

@@ -14,24 +14,13 @@
 #include "rig/control/lti.hpp"
 #include "rig/control/lyapunov.hpp"
 #include "rig/control/riccati.hpp"
+#include "residual.hpp"
 
 namespace rig::control {
 
 namespace {
 
 using Eigen::MatrixXd;
-
-double residual_norm(const RiccatiProblem& p, const MatrixXd& X, double* relative) {
-  const MatrixXd S = p.A.transpose() * X * p.B + p.N;
-  const MatrixXd W = p.R + p.B.transpose() * X * p.B;
-  const MatrixXd quad = S * W.ldlt().solve(S.transpose());
-  const MatrixXd AXA = p.A.transpose() * X * p.A;
-  const MatrixXd res = AXA - X - quad + p.Q;
-  const double r = res.norm();
-  const double denom = p.Q.norm() + AXA.norm() + X.norm() + quad.norm();
-  *relative = denom > 0 ? r / denom : r;
-  return r;
-}
 
 MatrixXd gain(const RiccatiProblem& p, const MatrixXd& X) {
   const MatrixXd W = p.R + p.B.transpose() * X * p.B;
@@ -86,29 +75,25 @@ RiccatiSolution dare(RiccatiProblem p, const Where& where) {
   MatrixXd X = H;
 
   // Newton refinement: (A - B K)' D (A - B K) - D = -Res(X), kept while it helps
-  double rel = 0.0;
-  double res = residual_norm(p, X, &rel);
-  for (int k = 0; k < 6 && rel > 1e-16; ++k) {
+  detail::Residual r = detail::dare_residual_ext(p, X);
+  for (int k = 0; k < 8 && r.relative > 0; ++k) {
     const MatrixXd Acl = p.A - p.B * gain(p, X);
     MatrixXd D;
-    if (!solve_stein(Acl, -dare_residual(p, X), D)) break;
+    if (!solve_stein(Acl, -r.matrix, D)) break;
     MatrixXd X1 = X + D;
     X1 = 0.5 * (X1 + X1.transpose()).eval();
-    double rel1 = 0.0;
-    const double res1 = residual_norm(p, X1, &rel1);
-    if (!(res1 < res)) break;
-    const bool small_gain = res1 > 0.5 * res;
+    detail::Residual r1 = detail::dare_residual_ext(p, X1);
+    if (!(r1.norm < r.norm)) break;
     X.swap(X1);
-    res = res1;
-    rel = rel1;
+    r = std::move(r1);
     ++sol.refinements;
-    if (small_gain) break;
+    if (D.norm() <= 1e-16 * X.norm()) break; // the step no longer changes X
   }
 
   sol.X = X;
   sol.K = gain(p, X);
   sol.poles = sorted_eigenvalues(p.A - p.B * sol.K);
-  sol.residual = rel;
+  sol.residual = r.relative;
   sol.method = "dare-sda-newton";
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(std::abs(sol.poles(i)) < 1.0))

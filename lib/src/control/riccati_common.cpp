@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "rig/control/riccati.hpp"
+#include "residual.hpp"
 
 namespace rig::control {
 
@@ -67,14 +68,11 @@ void validate(RiccatiProblem& p, const Where& where) {
 }
 
 Eigen::MatrixXd care_residual(const RiccatiProblem& p, const Eigen::MatrixXd& X) {
-  const Eigen::MatrixXd S = X * p.B + p.N;
-  return p.A.transpose() * X + X * p.A - S * p.R.llt().solve(S.transpose()) + p.Q;
+  return detail::care_residual_ext(p, X).matrix;
 }
 
 Eigen::MatrixXd dare_residual(const RiccatiProblem& p, const Eigen::MatrixXd& X) {
-  const Eigen::MatrixXd S = p.A.transpose() * X * p.B + p.N;
-  const Eigen::MatrixXd W = p.R + p.B.transpose() * X * p.B;
-  return p.A.transpose() * X * p.A - X - S * W.ldlt().solve(S.transpose()) + p.Q;
+  return detail::dare_residual_ext(p, X).matrix;
 }
 
 Eigen::VectorXcd sorted_eigenvalues(const Eigen::MatrixXd& M) {

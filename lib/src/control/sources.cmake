@@ -4,6 +4,7 @@ target_sources(rig PRIVATE
   src/control/zoh.cpp
   src/control/lyapunov.cpp
   src/control/riccati_common.cpp
+  src/control/residual.cpp
   src/control/care.cpp
   src/control/dare.cpp
   src/control/lqr.cpp
