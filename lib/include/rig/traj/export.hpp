@@ -1,0 +1,37 @@
+#pragma once
+// Writing samples: CSV (streamed), a rig.trajectory/1 JSON document, or a C header for boards.
+#include <iosfwd>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "rig/traj/sampler.hpp"
+
+namespace rig::traj {
+
+enum class Format { csv, json, header };
+
+//! Parses csv|json|header (a usage error naming --format otherwise).
+Format parse_format(std::string_view text);
+
+//! What the outputs say about a trajectory besides its samples.
+struct ExportInfo {
+  std::string provenance;  //!< "# gen-trajectory 0.1.0 ..." line
+  std::string shape;       //!< subcommand
+  double period_s = 0;
+  double length_m = 0;     //!< arc length of the path(s)
+  double motion_time_s = 0;
+  int precision = 0;       //!< significant digits, 0 = shortest round trip
+  std::string name = "traj"; //!< C identifier prefix for the header
+};
+
+//! CSV with the columns of sample_columns, streamed from the sampler.
+void write_csv(Sampler& sampler, std::ostream& out, const ExportInfo& info);
+//! CSV of samples in memory.
+void write_csv(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info);
+//! {"schema": "rig.trajectory/1", ..., "columns": [...], "data": {"t": [...], ...}}.
+void write_json(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info);
+//! A C header (thesis 5.1.1): #defines of the sample count and period, one const float array per column.
+void write_c_header(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info);
+
+} // namespace rig::traj

@@ -1,0 +1,127 @@
+// Re-parameterizing a curve r(tau) by its true arc length s (issue 2; the thesis's Appendix A
+// maps s linearly onto tau instead, see shared/seeds/README.md):
+//   s(tau) = integral_0^tau |r'(u)| du   (adaptive Gauss-Kronrod 7-15 panels)
+//   tau(s) by Newton's method on s(tau) - s inside the panel holding s, kept in bracket.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "rig/io/error.hpp"
+#include "rig/traj/path.hpp"
+
+namespace rig::traj {
+
+namespace {
+
+// Kronrod 15-point nodes (positive half, x[7] = 0) and weights; Gauss 7-point weights on the
+// odd-indexed nodes (Piessens et al., QUADPACK qk15)
+constexpr std::array<double, 8> xgk = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+                                       0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+                                       0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+                                       0.207784955007898467600689403773245, 0.000000000000000000000000000000000};
+constexpr std::array<double, 8> wgk = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+                                       0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+                                       0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+                                       0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr std::array<double, 4> wg = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+                                      0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+
+struct Rule {
+  double kronrod, gauss;
+};
+
+// the 15-point Kronrod and embedded 7-point Gauss estimates of the integral of |r'| over [a, b]
+Rule integrate(const Curve& c, double a, double b) {
+  const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+  const double fc = c.velocity(mid).norm();
+  double k = wgk[7] * fc, g = wg[3] * fc;
+  for (int j = 0; j < 7; ++j) {
+    const double f = c.velocity(mid - half * xgk[j]).norm() + c.velocity(mid + half * xgk[j]).norm();
+    k += wgk[j] * f;
+    if (j % 2 == 1) g += wg[j / 2] * f;
+  }
+  return {k * half, g * half};
+}
+
+class ArcLengthPath final : public Path {
+ public:
+  ArcLengthPath(std::shared_ptr<const Curve> curve, double rel_tol) : curve_(std::move(curve)) {
+    const double end = curve_->tau_end();
+    // a first estimate of the length sets the absolute tolerance of every panel
+    constexpr int initial = 16;
+    double estimate = 0;
+    for (int i = 0; i < initial; ++i) estimate += integrate(*curve_, end * i / initial, end * (i + 1) / initial).kronrod;
+    const double tol = rel_tol * estimate;
+    // adaptive bisection: a panel is kept when its Kronrod and Gauss estimates agree
+    tau_.push_back(0);
+    cum_.push_back(0);
+    for (int i = 0; i < initial; ++i) refine(end * i / initial, end * (i + 1) / initial, tol / initial, 0);
+    length_ = cum_.back();
+  }
+
+  [[nodiscard]] double length() const override { return length_; }
+
+  [[nodiscard]] PathPoint at(double s) const override {
+    const double tau = tau_of(std::clamp(s, 0.0, length_));
+    Vec2 r, d1, d2, d3;
+    curve_->eval(tau, r, d1, d2, d3);
+    // curvature k = (r' x r'')/|r'|^3 and dk/ds = (dk/dtau)/|r'|
+    const double sp = d1.norm();
+    const double cr = d1.x() * d2.y() - d1.y() * d2.x();
+    const double cr3 = d1.x() * d3.y() - d1.y() * d3.x();
+    const double dot = d1.dot(d2);
+    const double k = cr / (sp * sp * sp);
+    const double dk_dtau = (cr3 * sp * sp - 3 * cr * dot) / std::pow(sp, 5);
+    return {r, d1 / sp, k, dk_dtau / sp};
+  }
+
+ private:
+  void refine(double a, double b, double tol, int depth) {
+    const Rule q = integrate(*curve_, a, b);
+    if (std::fabs(q.kronrod - q.gauss) <= tol || depth >= 40) {
+      tau_.push_back(b);
+      cum_.push_back(cum_.back() + q.kronrod);
+      return;
+    }
+    const double m = 0.5 * (a + b);
+    refine(a, m, 0.5 * tol, depth + 1);
+    refine(m, b, 0.5 * tol, depth + 1);
+  }
+
+  // tau with s(tau) = s: Newton inside the panel, falling back to bisection if a step leaves it
+  [[nodiscard]] double tau_of(double s) const {
+    if (s <= 0) return 0;
+    if (s >= length_) return tau_.back();
+    const auto it = std::upper_bound(cum_.begin(), cum_.end(), s);
+    const auto i = static_cast<std::size_t>(it - cum_.begin()) - 1;
+    double lo = tau_[i], hi = tau_[i + 1];
+    const double s0 = cum_[i];
+    // start from the linear interpolant of s(tau) on the panel
+    double tau = lo + (s - s0) / (cum_[i + 1] - s0) * (hi - lo);
+    for (int iter = 0; iter < 60; ++iter) {
+      const double g = s0 + integrate(*curve_, tau_[i], tau).kronrod - s;
+      if (g > 0) hi = tau;
+      else lo = tau;
+      if (std::fabs(g) <= 4e-16 * length_) break;
+      double next = tau - g / curve_->velocity(tau).norm();
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (next == tau) break;
+      tau = next;
+    }
+    return tau;
+  }
+
+  std::shared_ptr<const Curve> curve_;
+  std::vector<double> tau_, cum_; // panel bounds and arc length at each
+  double length_ = 0;
+};
+
+} // namespace
+
+PathPtr make_arc_length_path(std::shared_ptr<const Curve> curve, double rel_tol) {
+  return std::make_shared<ArcLengthPath>(std::move(curve), rel_tol);
+}
+
+} // namespace rig::traj

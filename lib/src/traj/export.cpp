@@ -1,0 +1,123 @@
+// Output formats of gen-trajectory: CSV (DESIGN.md data contract), rig.trajectory/1 JSON, and a
+// C header of const float arrays for the boards (thesis 5.1.1).
+#include <cctype>
+#include <cstdlib>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "rig/io/csv.hpp"
+#include "rig/io/error.hpp"
+#include "rig/io/json.hpp"
+#include "rig/traj/export.hpp"
+
+namespace rig::traj {
+
+Format parse_format(std::string_view text) {
+  if (text == "csv") return Format::csv;
+  if (text == "json") return Format::json;
+  if (text == "header") return Format::header;
+  fail_usage(fmt::format("--format '{}' is not known; expected csv, json or header", text));
+}
+
+namespace {
+
+void write_preamble(io::CsvWriter& w, const ExportInfo& info) {
+  w.comments({}, info.provenance);
+  std::vector<std::string> names(sample_columns.begin(), sample_columns.end());
+  w.header(names);
+}
+
+// a number rounded to `precision` significant digits (0: unchanged)
+double rounded(double v, int precision) {
+  if (precision <= 0) return v;
+  return std::strtod(fmt::format("{:.{}g}", v, precision).c_str(), nullptr);
+}
+
+// a C float literal: shortest float text, with a point or exponent so the 'f' suffix is valid
+std::string float_literal(double v) {
+  std::string s = fmt::format("{}", static_cast<float>(v));
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s + "f";
+}
+
+bool is_identifier(std::string_view s) {
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) != 0) return false;
+  for (char c : s)
+    if (std::isalnum(static_cast<unsigned char>(c)) == 0 && c != '_') return false;
+  return true;
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+} // namespace
+
+void write_csv(Sampler& sampler, std::ostream& out, const ExportInfo& info) {
+  io::CsvWriter w(out, io::CsvWriter::Options{.precision = info.precision});
+  write_preamble(w, info);
+  Sample s;
+  while (sampler.next(s)) w.row(s.values());
+  w.finish();
+}
+
+void write_csv(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info) {
+  io::CsvWriter w(out, io::CsvWriter::Options{.precision = info.precision});
+  write_preamble(w, info);
+  for (const Sample& s : samples) w.row(s.values());
+  w.finish();
+}
+
+void write_json(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info) {
+  io::Json doc = io::Json::object();
+  doc["schema"] = "rig.trajectory/1";
+  doc["provenance"] = info.provenance.substr(info.provenance.rfind("# ", 0) == 0 ? 2 : 0);
+  doc["shape"] = info.shape;
+  doc["period_s"] = info.period_s;
+  doc["samples"] = samples.size();
+  doc["length_m"] = info.length_m;
+  doc["motion_time_s"] = info.motion_time_s;
+  doc["columns"] = io::Json(std::vector<std::string>(sample_columns.begin(), sample_columns.end()));
+  // one array per column, keyed by its name
+  io::Json data = io::Json::object();
+  for (std::size_t c = 0; c < sample_columns.size(); ++c) {
+    io::Json col = io::Json::array();
+    col.get_ref<io::Json::array_t&>().reserve(samples.size());
+    for (const Sample& s : samples) col.push_back(rounded(s.values()[c], info.precision));
+    data[std::string(sample_columns[c])] = std::move(col);
+  }
+  doc["data"] = std::move(data);
+  io::write_json(out, doc);
+  out.flush();
+  if (!out) fail_io("cannot write the output");
+}
+
+void write_c_header(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info) {
+  if (!is_identifier(info.name))
+    fail_usage(fmt::format("--name '{}' is not a C identifier; expected letters, digits and '_', not starting with a digit", info.name));
+  const std::string macro = upper(info.name);
+  std::string text;
+  text += fmt::format("/* {} */\n", info.provenance.substr(info.provenance.rfind("# ", 0) == 0 ? 2 : 0));
+  text += fmt::format("/* reference trajectory: shape {}, length {} m, motion {} s; columns in SI, world frame */\n", info.shape,
+                      info.length_m, info.motion_time_s);
+  text += fmt::format("#ifndef {0}_TRAJECTORY_H\n#define {0}_TRAJECTORY_H\n\n", macro);
+  text += fmt::format("#define {}_SAMPLES {}\n", macro, samples.size());
+  text += fmt::format("#define {}_PERIOD_S {}\n\n", macro, float_literal(info.period_s));
+  for (std::size_t c = 0; c < sample_columns.size(); ++c) {
+    text += fmt::format("static const float {}_{}[{}_SAMPLES] = {{", info.name, sample_columns[c], macro);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      text += (k % 8 == 0) ? "\n  " : " ";
+      text += float_literal(samples[k].values()[c]);
+      if (k + 1 < samples.size()) text += ',';
+    }
+    text += "\n};\n\n";
+  }
+  text += fmt::format("#endif /* {}_TRAJECTORY_H */\n", macro);
+  out << text;
+  out.flush();
+  if (!out) fail_io("cannot write the output");
+}
+
+} // namespace rig::traj

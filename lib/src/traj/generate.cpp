@@ -1,0 +1,153 @@
+// gen-trajectory's job: the subcommand and flags become a plan of moves, which is sampled,
+// optionally filtered, and written as CSV, JSON or a C header.
+#include <charconv>
+#include <cmath>
+#include <istream>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "rig/io/error.hpp"
+#include "rig/traj/butterworth.hpp"
+#include "rig/traj/export.hpp"
+#include "rig/traj/generate.hpp"
+#include "rig/traj/polyline.hpp"
+
+namespace rig::traj {
+
+namespace {
+
+bool parse_double(std::string_view text, double& v) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  return !text.empty() && r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(v);
+}
+
+void check_rate_limit(double value, const char* flag) {
+  if (!(value > 0)) fail_usage(fmt::format("{} {} is not positive; expected a limit > 0", flag, value));
+}
+
+// one move along a path, from v_start to v_end
+Move path_move(PathPtr path, const ProfileLimits& limits) {
+  Move m;
+  m.profile = plan_profile(path->length(), limits);
+  m.path = std::move(path);
+  return m;
+}
+
+std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, const std::string& in_name) {
+  if (o.points.empty()) return read_waypoints(in, in_name);
+  std::vector<Waypoint> pts;
+  for (std::size_t i = 0; i < o.points.size(); ++i)
+    pts.push_back({parse_point(o.points[i], "--points"), Where{fmt::format("--points (point {})", i + 1)}});
+  if (pts.size() < 2) fail_usage(fmt::format("--points needs at least two points; got {}", pts.size()));
+  return pts;
+}
+
+} // namespace
+
+Vec2 parse_point(const std::string& text, const std::string& flag) {
+  const auto comma = text.find(',');
+  double x = 0, y = 0;
+  if (comma == std::string::npos || !parse_double(std::string_view(text).substr(0, comma), x) ||
+      !parse_double(std::string_view(text).substr(comma + 1), y))
+    fail_usage(fmt::format("{} '{}' is not a point; expected X,Y with two finite numbers in m (e.g. 1.5,-2)", flag, text));
+  return {x, y};
+}
+
+Plan make_plan(const GenerateOptions& o, std::istream& in, const std::string& in_name) {
+  Plan plan;
+  plan.period_s = o.period_s;
+  plan.duration_s = o.duration_s;
+  if (!(o.period_s > 0) || !std::isfinite(o.period_s))
+    fail_usage(fmt::format("--dt {} is not positive; expected the sample period in s > 0", o.period_s));
+  plan.heading = parse_heading(o.heading);
+  constexpr double unlimited = std::numeric_limits<double>::infinity();
+  if (o.omega_max != unlimited) check_rate_limit(o.omega_max, "--omega-max");
+  if (o.alpha_max != unlimited) check_rate_limit(o.alpha_max, "--alpha-max");
+  plan.heading.omega_max = o.omega_max;
+  plan.heading.alpha_max = o.alpha_max;
+  const std::string& shape = o.shape;
+  if (shape == "line") {
+    plan.moves.push_back(path_move(make_line(parse_point(o.from, "--from"), parse_point(o.to, "--to")), o.limits));
+  } else if (shape == "arc") {
+    if (!o.through.empty()) {
+      if (o.through.size() != 3) fail_usage(fmt::format("--through takes three points X,Y X,Y X,Y; got {}", o.through.size()));
+      if (!o.center.empty()) fail_usage("--through and --center both describe the arc; expected one of them");
+      plan.moves.push_back(path_move(make_arc_through(parse_point(o.through[0], "--through"), parse_point(o.through[1], "--through"),
+                                                      parse_point(o.through[2], "--through")),
+                                     o.limits));
+    } else if (!o.center.empty()) {
+      plan.moves.push_back(path_move(make_arc(parse_point(o.center, "--center"), o.radius_m, o.start_rad, o.sweep_rad), o.limits));
+    } else {
+      fail_usage("arc needs --through X,Y X,Y X,Y, or --center X,Y --radius R --start RAD --sweep RAD");
+    }
+  } else if (shape == "polyline") {
+    // one move for a blended path; with sharp corners one rest-to-rest move per leg
+    const auto legs = make_polyline(waypoints(o, in, in_name), o.blend_radius_m);
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      ProfileLimits l = o.limits;
+      if (i > 0) l.v_start = 0;
+      if (i + 1 < legs.size()) l.v_end = 0;
+      plan.moves.push_back(path_move(legs[i], l));
+    }
+  } else if (shape == "sine") {
+    plan.moves.push_back(path_move(make_arc_length_path(make_sine_curve(o.a1, o.a2.value_or(0.5), o.omega, o.t_end)), o.limits));
+  } else if (shape == "parabola") {
+    plan.moves.push_back(path_move(make_arc_length_path(make_parabola_curve(o.a1, o.a2.value_or(0.03), o.t_end)), o.limits));
+  } else if (shape == "rotate") {
+    // a turn in place with its own trapezoid (thesis 7.2.1: 30 degrees, alpha 0.015, omega 0.075)
+    if (!(o.angle_rad != 0) || !std::isfinite(o.angle_rad)) fail_usage(fmt::format("--angle {} is not a nonzero angle in rad", o.angle_rad));
+    if (std::isinf(o.omega_max) || std::isinf(o.alpha_max))
+      fail_usage("rotate needs --omega-max and --alpha-max (e.g. --omega-max 0.075 --alpha-max 0.015)");
+    Move m;
+    m.profile = plan_trapezoid(std::fabs(o.angle_rad), ProfileLimits{.v_max = o.omega_max, .a_max = o.alpha_max});
+    m.position = parse_point(o.at, "--at");
+    m.theta_start_rad = o.theta0_rad;
+    m.direction = o.angle_rad > 0 ? 1.0 : -1.0;
+    plan.moves.push_back(m);
+  } else if (shape == "hold") {
+    if (!(o.duration_s > 0)) fail_usage("hold needs --duration T > 0 in s");
+    plan.start_position = parse_point(o.at, "--at");
+  } else {
+    fail_usage(fmt::format("'{}' is not a shape; expected line, arc, polyline, sine, parabola, rotate or hold", shape));
+  }
+  if (!std::isfinite(o.theta0_rad)) fail_usage(fmt::format("--theta {} is not a finite angle in rad", o.theta0_rad));
+  plan.start_theta_rad = o.theta0_rad;
+  return plan;
+}
+
+int generate(const GenerateOptions& o, std::istream& in, const std::string& in_name, std::ostream& out, const std::string& provenance) {
+  const Format format = parse_format(o.format);
+  if (!(o.filter_hz >= 0) || !std::isfinite(o.filter_hz))
+    fail_usage(fmt::format("--filter-hz {} is not a cutoff frequency >= 0 in Hz", o.filter_hz));
+  const Plan plan = make_plan(o, in, in_name);
+  Sampler sampler(plan);
+  ExportInfo info{.provenance = provenance,
+                  .shape = o.shape,
+                  .period_s = plan.period_s,
+                  .length_m = 0,
+                  .motion_time_s = sampler.motion_time_s(),
+                  .precision = o.precision,
+                  .name = o.name};
+  for (const Move& m : plan.moves)
+    if (m.path) info.length_m += m.path->length();
+  if (o.filter_hz > 0) butter_lowpass(2, o.filter_hz, 1.0 / plan.period_s); // checks the cutoff before sampling
+  // CSV streams; the filter and the other formats need every sample
+  if (format == Format::csv && o.filter_hz == 0) {
+    write_csv(sampler, out, info);
+    return 0;
+  }
+  std::vector<Sample> samples;
+  Sample s;
+  while (sampler.next(s)) samples.push_back(s);
+  if (o.filter_hz > 0) filter_velocities(samples, o.filter_hz, plan.period_s);
+  if (format == Format::csv) write_csv(samples, out, info);
+  else if (format == Format::json) write_json(samples, out, info);
+  else write_c_header(samples, out, info);
+  return 0;
+}
+
+} // namespace rig::traj
