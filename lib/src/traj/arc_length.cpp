@@ -28,6 +28,21 @@ constexpr std::array<double, 8> wgk = {0.022935322010529224963732008058970, 0.06
 constexpr std::array<double, 4> wg = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
                                       0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 
+// Gauss-Legendre 5-point nodes and weights on [-1, 1]: the rule of partial panels
+constexpr std::array<double, 5> xgl = {-0.906179845938663992797626878299393, -0.538469310105683091036314420700208, 0.0,
+                                       0.538469310105683091036314420700208, 0.906179845938663992797626878299393};
+constexpr std::array<double, 5> wgl = {0.236926885056189087514264040719918, 0.478628670499366468041291514835638,
+                                       0.568888888888888888888888888888889, 0.478628670499366468041291514835638,
+                                       0.236926885056189087514264040719918};
+
+// the 5-point Gauss-Legendre integral of |r'| over [a, b]
+double integrate5(const Curve& c, double a, double b) {
+  const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+  double sum = 0;
+  for (std::size_t j = 0; j < 5; ++j) sum += wgl[j] * c.velocity(mid + half * xgl[j]).norm();
+  return sum * half;
+}
+
 struct Rule {
   double kronrod, gauss;
 };
@@ -50,13 +65,14 @@ class ArcLengthPath final : public Path {
   ArcLengthPath(std::shared_ptr<const Curve> curve, double rel_tol) : curve_(std::move(curve)) {
     const double end = curve_->tau_end();
     // a first estimate of the length sets the absolute tolerance of every panel
-    constexpr int initial = 16;
+    constexpr int initial = 256; // enough panels that the first guess of tau(s) is nearly exact
     double estimate = 0;
     for (int i = 0; i < initial; ++i) estimate += integrate(*curve_, end * i / initial, end * (i + 1) / initial).kronrod;
     const double tol = rel_tol * estimate;
     // adaptive bisection: a panel is kept when its Kronrod and Gauss estimates agree
     tau_.push_back(0);
     cum_.push_back(0);
+    speed_.push_back(curve_->velocity(0).norm());
     for (int i = 0; i < initial; ++i) refine(end * i / initial, end * (i + 1) / initial, tol / initial, 0);
     length_ = cum_.back();
   }
@@ -73,16 +89,20 @@ class ArcLengthPath final : public Path {
     const double cr3 = d1.x() * d3.y() - d1.y() * d3.x();
     const double dot = d1.dot(d2);
     const double k = cr / (sp * sp * sp);
-    const double dk_dtau = (cr3 * sp * sp - 3 * cr * dot) / std::pow(sp, 5);
+    const double dk_dtau = (cr3 * sp * sp - 3 * cr * dot) / (sp * sp * sp * sp * sp);
     return {r, d1 / sp, k, dk_dtau / sp};
   }
 
  private:
+  // a panel is kept when the Kronrod rule agrees with both embedded Gauss rules (7-point) and
+  // the 5-point Gauss-Legendre rule used later on parts of the panel
   void refine(double a, double b, double tol, int depth) {
     const Rule q = integrate(*curve_, a, b);
-    if (std::fabs(q.kronrod - q.gauss) <= tol || depth >= 40) {
+    const double gl5 = integrate5(*curve_, a, b);
+    if ((std::fabs(q.kronrod - q.gauss) <= tol && std::fabs(q.kronrod - gl5) <= tol) || depth >= 40) {
       tau_.push_back(b);
       cum_.push_back(cum_.back() + q.kronrod);
+      speed_.push_back(curve_->velocity(b).norm());
       return;
     }
     const double m = 0.5 * (a + b);
@@ -90,31 +110,36 @@ class ArcLengthPath final : public Path {
     refine(m, b, 0.5 * tol, depth + 1);
   }
 
-  // tau with s(tau) = s: Newton inside the panel, falling back to bisection if a step leaves it
+  // tau with s(tau) = s: Newton's method inside the panel holding s (partial integrals by the
+  // 5-point rule), from the inverse of s's quadratic model on the panel, kept in bracket
   [[nodiscard]] double tau_of(double s) const {
     if (s <= 0) return 0;
     if (s >= length_) return tau_.back();
     const auto it = std::upper_bound(cum_.begin(), cum_.end(), s);
     const auto i = static_cast<std::size_t>(it - cum_.begin()) - 1;
     double lo = tau_[i], hi = tau_[i + 1];
-    const double s0 = cum_[i];
-    // start from the linear interpolant of s(tau) on the panel
-    double tau = lo + (s - s0) / (cum_[i + 1] - s0) * (hi - lo);
-    for (int iter = 0; iter < 60; ++iter) {
-      const double g = s0 + integrate(*curve_, tau_[i], tau).kronrod - s;
+    const double h = hi - lo, ds = s - cum_[i];
+    // s(tau_i + u) ~ v0*u + (v1 - v0)/(2h)*u^2
+    const double v0 = speed_[i], c = (speed_[i + 1] - v0) / (2 * h);
+    double u = std::fabs(c) * h > 1e-12 * v0 ? 2 * ds / (v0 + std::sqrt(v0 * v0 + 4 * c * ds)) : ds / v0;
+    double tau = std::clamp(tau_[i] + u, lo, hi);
+    // Newton's error after a step d is about k*d^2, k = |s''|/(2 s') (taken twice, from the panel)
+    const double k = std::fabs(speed_[i + 1] - v0) / (h * std::min(v0, speed_[i + 1]));
+    for (int iter = 0; iter < 30; ++iter) {
+      const double g = integrate5(*curve_, tau_[i], tau) - ds;
       if (g > 0) hi = tau;
       else lo = tau;
-      if (std::fabs(g) <= 4e-16 * length_) break;
       double next = tau - g / curve_->velocity(tau).norm();
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (next == tau) break;
+      if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
+      const double step = std::fabs(next - tau);
       tau = next;
+      if (k * step * step <= 1e-16 * h || step <= 1e-13 * h) break;
     }
     return tau;
   }
 
   std::shared_ptr<const Curve> curve_;
-  std::vector<double> tau_, cum_; // panel bounds and arc length at each
+  std::vector<double> tau_, cum_, speed_; // panel bounds, arc length and |r'| at each
   double length_ = 0;
 };
 

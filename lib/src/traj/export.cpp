@@ -56,7 +56,8 @@ std::string upper(std::string s) {
 } // namespace
 
 void write_csv(Sampler& sampler, std::ostream& out, const ExportInfo& info) {
-  io::CsvWriter w(out, io::CsvWriter::Options{.precision = info.precision});
+  // every check of the input is done before the first sample, so a small hold suffices
+  io::CsvWriter w(out, io::CsvWriter::Options{.precision = info.precision, .hold_bytes = 1u << 20});
   write_preamble(w, info);
   Sample s;
   while (sampler.next(s)) w.row(s.values());

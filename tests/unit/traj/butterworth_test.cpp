@@ -15,9 +15,11 @@ TEST_CASE("butter(2, fc/(fs/2)) equals Octave's to 1e-12") {
     const Filter f = butter_lowpass(2, rig::test::column_value(t, "cutoff_hz", r), rig::test::column_value(t, "rate_hz", r));
     REQUIRE(f.b.size() == 3);
     REQUIRE(f.a.size() == 3);
-    for (int i = 0; i < 3; ++i) {
-      CHECK(std::fabs(f.b[i] - rig::test::column_value(t, "b" + std::to_string(i), r)) < 1e-12);
-      CHECK(std::fabs(f.a[i] - rig::test::column_value(t, "a" + std::to_string(i), r)) < 1e-12);
+    const char* b_names[] = {"b0", "b1", "b2"};
+    const char* a_names[] = {"a0", "a1", "a2"};
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(std::fabs(f.b[i] - rig::test::column_value(t, b_names[i], r)) < 1e-12);
+      CHECK(std::fabs(f.a[i] - rig::test::column_value(t, a_names[i], r)) < 1e-12);
     }
   }
 }

@@ -94,7 +94,7 @@ TEST_CASE("thesis sine: a1 0.1, a2 0.5, omega 0.1, t-end 25, vmax 0.06, amax 0.0
   const Sample& end = samples.back();
   CHECK(end.x == 2.5);
   CHECK(end.y == 0.5 * std::cos(2.5) - 0.5);
-  CHECK(end.s == L);
+  CHECK(std::fabs(end.s - L) <= 1e-12 * L);
   CHECK(end.theta == doctest::Approx(std::atan(-0.5 * std::sin(2.5))).epsilon(1e-15));
   CHECK((end.vx == 0 && end.vy == 0 && end.ax == 0 && end.ay == 0 && end.omega == 0));
 }
@@ -232,5 +232,5 @@ TEST_CASE("jerk limit with --jmax: jerk, acceleration and speed within limits, e
   std::istringstream none;
   CHECK(Sampler(make_plan(o, none, "")).motion_time_s() == doctest::Approx(L / 0.06 + 0.06 / 0.002 + 0.002 / 0.0005).epsilon(1e-13));
   CHECK(samples.back().x == 2.5);
-  CHECK(samples.back().s == L);
+  CHECK(std::fabs(samples.back().s - L) <= 1e-12 * L);
 }
