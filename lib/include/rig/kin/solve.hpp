@@ -1,0 +1,35 @@
+#pragma once
+// kin-solve's job as a library call: a CSV stream in, a CSV stream out, row by row.
+#include <iosfwd>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace rig::kin {
+
+//! How wheel speeds appear in the CSV: rim speed in m/s, or wheel and motor shaft speed in rad/s.
+enum class Units { rim, motor };
+
+//! What kin-solve does (see man/man1/kin-solve.1).
+struct SolveOptions {
+  std::string model = "wheel-leg";   //!< model name in share/rig or a path
+  bool posture = false;              //!< z, roll, pitch <-> theta1, theta2 instead of the twist
+  bool inverse = false;              //!< from the legs to the body
+  bool integrate = false;            //!< with inverse twist: also the pose x, y, theta over t
+  Units units = Units::rim;          //!< wheel speed columns
+  Eigen::Vector2d centre{0.0, 0.0};  //!< the body point the twist is given at (m, body frame)
+  double hold_speed_mps = 1e-6;      //!< wheels slower than this hold their hip angle
+  int precision = 0;                 //!< significant digits; 0 = shortest exact
+  bool summary = false;              //!< print counts of flagged rows to the diagnostics stream
+};
+
+//! Runs one job over a table; diagnostics of bad input are thrown as rig::Error with the place.
+//! Returns the exit status (0).
+int solve(const SolveOptions& options, std::istream& in, const std::string& in_name, std::ostream& out,
+          std::ostream& diagnostics, std::string_view provenance);
+
+//! Column names of leg l, as in DESIGN.md ("leg2_steer").
+std::string leg_column(int leg, std::string_view what);
+
+} // namespace rig::kin

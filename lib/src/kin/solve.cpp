@@ -1,0 +1,26 @@
+// kin-solve's entry: load the model, open the table, run the chosen job.
+#include "rig/kin/solve.hpp"
+
+#include "rig/io/csv.hpp"
+#include "rig/kin/model.hpp"
+#include "solve_jobs.hpp"
+
+namespace rig::kin {
+
+int solve(const SolveOptions& options, std::istream& in, const std::string& in_name, std::ostream& out,
+          std::ostream& diagnostics, std::string_view provenance) {
+  if (options.integrate && (options.posture || !options.inverse))
+    fail_usage("--integrate goes with --inverse (the twist from the wheels), not with the forward or --posture jobs");
+  if (options.units == Units::motor && options.posture) fail_usage("--units motor is for the twist jobs, not --posture");
+  if (!(options.hold_speed_mps >= 0)) fail_usage("--hold-speed must be 0 or more");
+  const Model model = load_model(options.model);
+  io::CsvReader reader(in, in_name);
+  io::CsvWriter writer(out, io::CsvWriter::Options{.precision = options.precision});
+  if (options.posture)
+    return options.inverse ? detail::inverse_posture(model, reader, writer, provenance)
+                           : detail::forward_posture(model, reader, writer, provenance);
+  return options.inverse ? detail::inverse_twist(options, model, reader, writer, provenance)
+                         : detail::forward_twist(options, model, reader, writer, diagnostics, provenance);
+}
+
+} // namespace rig::kin

@@ -1,0 +1,131 @@
+#include "rig/kin/steering.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace rig::kin {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// largest moves closer than this are a tie, broken robot-wide (e.g. all legs exactly 90 deg)
+constexpr double tie_rad = 1e-9;
+
+// the angle of direction `dir` inside [lo, hi] nearest `current`, if there is one
+std::optional<double> nearest_in_range(double current, double dir, double lo, double hi) {
+  // dir + 2 pi k nearest current (exactly dir when k = 0)
+  const double near = dir + 2 * pi * std::round((current - dir) / (2 * pi));
+  std::optional<double> best;
+  for (const double a : {near, near - 2 * pi, near + 2 * pi}) {
+    if (a < lo || a > hi) continue;
+    if (!best || std::fabs(a - current) < std::fabs(*best - current)) best = a;
+  }
+  return best;
+}
+
+// the opposite direction, in (-pi, pi]
+double flipped(double dir) { return dir > 0 ? dir - pi : dir + pi; }
+
+} // namespace
+
+double desaturation_scale(const Model& model, const std::array<Eigen::Vector2d, leg_count>& v_legs) {
+  double fastest = 0;
+  for (const auto& v : v_legs) fastest = std::max(fastest, v.norm());
+  return fastest > model.wheel_max_speed_mps ? model.wheel_max_speed_mps / fastest : 1.0;
+}
+
+void choose_steering(const Model& model, const std::array<double, leg_count>& current_rad,
+                     const std::array<WheelCommand, leg_count>& wanted, const std::array<bool, leg_count>& moving,
+                     std::array<double, leg_count>& steer_rad, std::array<double, leg_count>& wheel_mps) {
+  // per leg: candidate 0 steers theta0 with the wheel forward, candidate 1 theta0 + pi reversed
+  std::array<std::array<std::optional<double>, 2>, leg_count> angle;
+  for (std::size_t l = 0; l < angle.size(); ++l) {
+    if (!moving[l]) continue;
+    angle[l][0] = nearest_in_range(current_rad[l], wanted[l].steer_rad, model.steer_min_rad, model.steer_max_rad);
+    angle[l][1] = nearest_in_range(current_rad[l], flipped(wanted[l].steer_rad), model.steer_min_rad, model.steer_max_rad);
+  }
+  // score the 16 choices together: all in range, smallest largest move, fewest reversed, least total
+  int best = -1;
+  double best_max = std::numeric_limits<double>::infinity(), best_sum = best_max;
+  int best_reversed = leg_count + 1;
+  for (int choice = 0; choice < (1 << leg_count); ++choice) {
+    double largest = 0, sum = 0;
+    int reversed = 0;
+    bool feasible = true;
+    for (std::size_t l = 0; l < angle.size() && feasible; ++l) {
+      const int flip = (choice >> l) & 1;
+      if (!moving[l]) {
+        feasible = flip == 0; // a held leg has one choice
+        continue;
+      }
+      const auto& a = angle[l][static_cast<std::size_t>(flip)];
+      if (!a) {
+        feasible = false;
+        continue;
+      }
+      const double move = std::fabs(*a - current_rad[l]);
+      largest = std::max(largest, move);
+      sum += move;
+      reversed += flip;
+    }
+    if (!feasible) continue;
+    const bool better = largest < best_max - tie_rad ||
+                        (largest <= best_max + tie_rad &&
+                         (reversed < best_reversed || (reversed == best_reversed && sum < best_sum)));
+    if (better) {
+      best = choice;
+      best_max = largest;
+      best_sum = sum;
+      best_reversed = reversed;
+    }
+  }
+  // a range at least pi wide (parse_model) always leaves one choice per leg
+  for (std::size_t l = 0; l < angle.size(); ++l) {
+    const int flip = (best >> l) & 1;
+    if (!moving[l]) {
+      steer_rad[l] = current_rad[l];
+      wheel_mps[l] = 0;
+      continue;
+    }
+    steer_rad[l] = *angle[l][static_cast<std::size_t>(flip)];
+    wheel_mps[l] = flip != 0 ? -wanted[l].wheel_mps : wanted[l].wheel_mps;
+  }
+}
+
+SteerCommand steer(const Model& model, const SteerOptions& options, SteerState& state, const Twist& twist,
+                   std::optional<double> t_s) {
+  SteerCommand out;
+  // eqs. (9)-(10), then scale the whole twist so the fastest wheel is at the limit
+  auto v_legs = leg_velocities(model, twist, options.centre);
+  out.scale = desaturation_scale(model, v_legs);
+  out.twist = {twist.v * out.scale, twist.vn * out.scale, twist.omega * out.scale};
+  for (auto& v : v_legs) v *= out.scale;
+
+  // eqs. (11)-(12); a wheel without speed has no direction and holds its hip
+  std::array<WheelCommand, leg_count> wanted;
+  std::array<bool, leg_count> moving{};
+  bool any_moving = false;
+  for (std::size_t l = 0; l < wanted.size(); ++l) {
+    wanted[l] = wheel_command(v_legs[l]);
+    moving[l] = wanted[l].wheel_mps > options.hold_speed_mps;
+    any_moving = any_moving || moving[l];
+  }
+  // a stop holds every hip; a leg still while others move sits at the centre of rotation
+  for (std::size_t l = 0; l < wanted.size(); ++l) out.at_icr[l] = any_moving && !moving[l];
+
+  choose_steering(model, state.steer_rad, wanted, moving, out.steer_rad, out.wheel_mps);
+
+  // steering rate over the time since the last row
+  if (t_s && state.t_s) {
+    const double dt = *t_s - *state.t_s;
+    for (std::size_t l = 0; l < wanted.size(); ++l)
+      out.over_rate[l] = std::fabs(out.steer_rad[l] - state.steer_rad[l]) > model.steer_rate_max_rad_s * dt;
+  }
+  state.steer_rad = out.steer_rad;
+  state.t_s = t_s;
+  return out;
+}
+
+} // namespace rig::kin
