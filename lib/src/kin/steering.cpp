@@ -46,13 +46,14 @@ void choose_steering(const Model& model, const std::array<double, leg_count>& cu
     angle[l][0] = nearest_in_range(current_rad[l], wanted[l].steer_rad, model.steer_min_rad, model.steer_max_rad);
     angle[l][1] = nearest_in_range(current_rad[l], flipped(wanted[l].steer_rad), model.steer_min_rad, model.steer_max_rad);
   }
-  // score the 16 choices together: all in range, smallest largest move, fewest reversed, least total
+  // score the 16 choices together: all in range, fewest hips turning past pi/2 (only a stop forces
+  // one), smallest largest move, fewest reversed wheels, least total move
   int best = -1;
   double best_max = std::numeric_limits<double>::infinity(), best_sum = best_max;
-  int best_reversed = leg_count + 1;
+  int best_reversed = leg_count + 1, best_over = leg_count + 1;
   for (int choice = 0; choice < (1 << leg_count); ++choice) {
     double largest = 0, sum = 0;
-    int reversed = 0;
+    int reversed = 0, over = 0;
     bool feasible = true;
     for (std::size_t l = 0; l < angle.size() && feasible; ++l) {
       const int flip = (choice >> l) & 1;
@@ -67,18 +68,23 @@ void choose_steering(const Model& model, const std::array<double, leg_count>& cu
       }
       const double move = std::fabs(*a - current_rad[l]);
       largest = std::max(largest, move);
+      over += move > pi / 2 + tie_rad ? 1 : 0;
       sum += move;
       reversed += flip;
     }
     if (!feasible) continue;
-    const bool better = largest < best_max - tie_rad ||
-                        (largest <= best_max + tie_rad &&
-                         (reversed < best_reversed || (reversed == best_reversed && sum < best_sum)));
+    bool better = over < best_over;
+    if (over == best_over) {
+      if (largest < best_max - tie_rad) better = true;
+      else if (largest <= best_max + tie_rad)
+        better = reversed < best_reversed || (reversed == best_reversed && sum < best_sum);
+    }
     if (better) {
       best = choice;
       best_max = largest;
       best_sum = sum;
       best_reversed = reversed;
+      best_over = over;
     }
   }
   // a range at least pi wide (parse_model) always leaves one choice per leg

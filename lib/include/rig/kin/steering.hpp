@@ -38,8 +38,10 @@ double desaturation_scale(const Model& model, const std::array<Eigen::Vector2d, 
 
 //! Chooses, as one decision for the whole robot, for every moving leg theta0 or theta0 + pi with
 //! the wheel reversed, and the hip angle in range nearest the current one: of the 16 choices with
-//! every hip in range, the one whose largest hip move is smallest (then fewest reversed wheels,
-//! then the smallest total move). `moving[l]` false keeps leg l where it is.
+//! every hip in range, the one with the fewest hips turning more than pi/2 (none, unless a stop
+//! forces it), then the smallest largest move (ties, such as every leg turning exactly pi/2, are
+//! settled for all legs alike), then the fewest reversed wheels, then the least total move.
+//! `moving[l]` false keeps leg l where it is.
 void choose_steering(const Model& model, const std::array<double, leg_count>& current_rad,
                      const std::array<WheelCommand, leg_count>& wanted, const std::array<bool, leg_count>& moving,
                      std::array<double, leg_count>& steer_rad, std::array<double, leg_count>& wheel_mps);
