@@ -1,5 +1,8 @@
+#include <algorithm>
+#include <cmath>
 #include <ostream>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "rig/io/csv.hpp"
@@ -16,10 +19,15 @@ constexpr std::size_t stream_chunk_bytes = 1u << 20;
 template <typename Out>
 void format_number(Out out, double value, int precision) {
   if (value == 0.0) value = 0.0; // print -0 as 0
+  // whole numbers below 1e15 (flags, counts) print as "{}" prints them, without the float path
+  if (precision == 0 && std::fabs(value) < 1e15 && value == std::trunc(value)) {
+    fmt::format_to(out, FMT_COMPILE("{}"), static_cast<long long>(value));
+    return;
+  }
   if (precision > 0)
     fmt::format_to(out, "{:.{}g}", value, precision);
   else
-    fmt::format_to(out, "{}", value);
+    fmt::format_to(out, FMT_COMPILE("{}"), value); // the same text as "{}", without parsing it per number
 }
 } // namespace
 
@@ -30,7 +38,10 @@ void append_number(std::string& out, double value, int precision) {
 CsvWriter::CsvWriter(std::ostream& out) : CsvWriter(out, Options{}) {}
 
 CsvWriter::CsvWriter(std::ostream& out, Options options)
-    : out_(out), options_(options), buf_(std::make_unique<Buffer>()) {}
+    : out_(out), options_(options), buf_(std::make_unique<Buffer>()) {
+  // room for what is held, so the buffer is not copied as it grows (pages are touched as used)
+  buf_->text.reserve(std::min(std::max(options.hold_bytes, stream_chunk_bytes), std::size_t{64u << 20}) + (64u << 10));
+}
 
 CsvWriter::~CsvWriter() = default;
 
@@ -68,7 +79,7 @@ void CsvWriter::header(std::initializer_list<std::string_view> names) {
 
 void CsvWriter::row(std::span<const double> values) {
   auto& text = buf_->text;
-  auto out = std::back_inserter(text);
+  auto out = fmt::appender(text); // straight into the buffer, not through a back_insert_iterator's copy
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i != 0) text.push_back(',');
     format_number(out, values[i], options_.precision);
