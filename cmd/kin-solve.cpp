@@ -1,6 +1,7 @@
 // kin-solve: wheel-legged robot kinematics as a pipe (man/man1/kin-solve.1).
 #include <iostream>
-#include <map>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -22,9 +23,11 @@ int main(int argc, char** argv) {
     app.add_flag("--inverse", opts.inverse, "from the legs to the body: odometry, or the posture from joint angles");
     app.add_flag("--posture", opts.posture, "z, roll, pitch <-> leg<l>_theta1, leg<l>_theta2 instead of the twist");
     app.add_flag("--integrate", opts.integrate, "with --inverse: also the pose x, y, theta over t");
-    app.add_option("--units", opts.units, "wheel speed columns: rim (leg<l>_wheel, m/s) or motor (leg<l>_wheel_rad_s, leg<l>_motor_rad_s)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, rig::kin::Units>{{"rim", rig::kin::Units::rim}, {"motor", rig::kin::Units::motor}}))
-        ->type_name("rim|motor");
+    std::string units = "rim";
+    app.add_option("--units", units, "wheel speed columns: rim (leg<l>_wheel, m/s) or motor (leg<l>_wheel_rad_s, leg<l>_motor_rad_s)")
+        ->check(CLI::IsMember({"rim", "motor"}))
+        ->type_name("rim|motor")
+        ->capture_default_str();
     app.add_option("--centre", centre, "the body point X,Y (m) the twist is given at; spinning turns about it")
         ->delimiter(',')->expected(2)->type_name("X,Y");
     app.add_option("--hold-speed", opts.hold_speed_mps, "a wheel slower than this (m/s) holds its hip angle")->capture_default_str();
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   printf 'z,roll,pitch\n0.35,0,0.05\n' | kin-solve --posture
 Exit status: 0 ok, 2 usage, 65 bad input data, 66 missing input or model, 74 I/O error.)");
     rig::io::parse(app, argc, argv);
+    opts.units = units == "motor" ? rig::kin::Units::motor : rig::kin::Units::rim;
     if (!centre.empty()) opts.centre = {centre[0], centre[1]};
     opts.summary = verbose || rig::io::stderr_is_terminal();
     rig::io::Input in(input);

@@ -46,6 +46,28 @@ void choose_steering(const Model& model, const std::array<double, leg_count>& cu
     angle[l][0] = nearest_in_range(current_rad[l], wanted[l].steer_rad, model.steer_min_rad, model.steer_max_rad);
     angle[l][1] = nearest_in_range(current_rad[l], flipped(wanted[l].steer_rad), model.steer_min_rad, model.steer_max_rad);
   }
+  // the usual case: every moving leg has exactly one choice in range within pi/2 of where it is,
+  // which is then the robot-wide best (the only choice with no hip past pi/2)
+  bool unique = true;
+  for (std::size_t l = 0; l < angle.size() && unique; ++l) {
+    if (!moving[l]) continue;
+    int near = 0;
+    for (const auto& a : angle[l]) near += a && std::fabs(*a - current_rad[l]) <= pi / 2 - tie_rad ? 1 : 0;
+    unique = near == 1;
+  }
+  if (unique) {
+    for (std::size_t l = 0; l < angle.size(); ++l) {
+      if (!moving[l]) {
+        steer_rad[l] = current_rad[l];
+        wheel_mps[l] = 0;
+        continue;
+      }
+      const bool flip = !(angle[l][0] && std::fabs(*angle[l][0] - current_rad[l]) <= pi / 2 - tie_rad);
+      steer_rad[l] = *angle[l][flip ? 1 : 0];
+      wheel_mps[l] = flip ? -wanted[l].wheel_mps : wanted[l].wheel_mps;
+    }
+    return;
+  }
   // score the 16 choices together: all in range, fewest hips turning past pi/2 (only a stop forces
   // one), smallest largest move, fewest reversed wheels, least total move
   int best = -1;
