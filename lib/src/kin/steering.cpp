@@ -28,48 +28,10 @@ std::optional<double> nearest_in_range(double current, double dir, double lo, do
 // the opposite direction, in (-pi, pi]
 double flipped(double dir) { return dir > 0 ? dir - pi : dir + pi; }
 
-} // namespace
-
-double desaturation_scale(const Model& model, const std::array<Eigen::Vector2d, leg_count>& v_legs) {
-  double fastest = 0;
-  for (const auto& v : v_legs) fastest = std::max(fastest, v.norm());
-  return fastest > model.wheel_max_speed_mps ? model.wheel_max_speed_mps / fastest : 1.0;
-}
-
-void choose_steering(const Model& model, const std::array<double, leg_count>& current_rad,
-                     const std::array<WheelCommand, leg_count>& wanted, const std::array<bool, leg_count>& moving,
-                     std::array<double, leg_count>& steer_rad, std::array<double, leg_count>& wheel_mps) {
-  // per leg: candidate 0 steers theta0 with the wheel forward, candidate 1 theta0 + pi reversed
-  std::array<std::array<std::optional<double>, 2>, leg_count> angle;
-  for (std::size_t l = 0; l < angle.size(); ++l) {
-    if (!moving[l]) continue;
-    angle[l][0] = nearest_in_range(current_rad[l], wanted[l].steer_rad, model.steer_min_rad, model.steer_max_rad);
-    angle[l][1] = nearest_in_range(current_rad[l], flipped(wanted[l].steer_rad), model.steer_min_rad, model.steer_max_rad);
-  }
-  // the usual case: every moving leg has exactly one choice in range within pi/2 of where it is,
-  // which is then the robot-wide best (the only choice with no hip past pi/2)
-  bool unique = true;
-  for (std::size_t l = 0; l < angle.size() && unique; ++l) {
-    if (!moving[l]) continue;
-    int near = 0;
-    for (const auto& a : angle[l]) near += a && std::fabs(*a - current_rad[l]) <= pi / 2 - tie_rad ? 1 : 0;
-    unique = near == 1;
-  }
-  if (unique) {
-    for (std::size_t l = 0; l < angle.size(); ++l) {
-      if (!moving[l]) {
-        steer_rad[l] = current_rad[l];
-        wheel_mps[l] = 0;
-        continue;
-      }
-      const bool flip = !(angle[l][0] && std::fabs(*angle[l][0] - current_rad[l]) <= pi / 2 - tie_rad);
-      steer_rad[l] = *angle[l][flip ? 1 : 0];
-      wheel_mps[l] = flip ? -wanted[l].wheel_mps : wanted[l].wheel_mps;
-    }
-    return;
-  }
-  // score the 16 choices together: all in range, fewest hips turning past pi/2 (only a stop forces
-  // one), smallest largest move, fewest reversed wheels, least total move
+// score the 16 choices together: all in range, fewest hips turning past pi/2 (only a stop forces
+// one), smallest largest move, fewest reversed wheels, least total move; bit l set = leg l flipped
+int best_choice(const std::array<std::array<std::optional<double>, 2>, leg_count>& angle,
+                const std::array<double, leg_count>& current_rad, const std::array<bool, leg_count>& moving) {
   int best = -1;
   double best_max = std::numeric_limits<double>::infinity(), best_sum = best_max;
   int best_reversed = leg_count + 1, best_over = leg_count + 1;
@@ -109,6 +71,41 @@ void choose_steering(const Model& model, const std::array<double, leg_count>& cu
       best_over = over;
     }
   }
+  return best;
+}
+
+} // namespace
+
+double desaturation_scale(const Model& model, const std::array<Eigen::Vector2d, leg_count>& v_legs) {
+  double fastest = 0;
+  for (const auto& v : v_legs) fastest = std::max(fastest, v.norm());
+  return fastest > model.wheel_max_speed_mps ? model.wheel_max_speed_mps / fastest : 1.0;
+}
+
+void choose_steering(const Model& model, const std::array<double, leg_count>& current_rad,
+                     const std::array<WheelCommand, leg_count>& wanted, const std::array<bool, leg_count>& moving,
+                     std::array<double, leg_count>& steer_rad, std::array<double, leg_count>& wheel_mps) {
+  // per leg: candidate 0 steers theta0 with the wheel forward, candidate 1 theta0 + pi reversed
+  std::array<std::array<std::optional<double>, 2>, leg_count> angle;
+  for (std::size_t l = 0; l < angle.size(); ++l) {
+    if (!moving[l]) continue;
+    angle[l][0] = nearest_in_range(current_rad[l], wanted[l].steer_rad, model.steer_min_rad, model.steer_max_rad);
+    angle[l][1] = nearest_in_range(current_rad[l], flipped(wanted[l].steer_rad), model.steer_min_rad, model.steer_max_rad);
+  }
+  // the usual case: every moving leg has exactly one choice in range within pi/2 of where it is,
+  // which is then the robot-wide best (the only choice with no hip past pi/2)
+  auto near = [&](std::size_t l, int flip) {
+    const auto& a = angle[l][static_cast<std::size_t>(flip)];
+    return a && std::fabs(*a - current_rad[l]) <= pi / 2 - tie_rad;
+  };
+  int best = 0;
+  bool unique = true;
+  for (std::size_t l = 0; l < angle.size() && unique; ++l) {
+    if (!moving[l]) continue;
+    unique = near(l, 0) != near(l, 1);
+    if (near(l, 1)) best |= 1 << l;
+  }
+  if (!unique) best = best_choice(angle, current_rad, moving);
   // a range at least pi wide (parse_model) always leaves one choice per leg
   for (std::size_t l = 0; l < angle.size(); ++l) {
     const int flip = (best >> l) & 1;
