@@ -94,8 +94,13 @@ fi
 import json, statistics, sys
 r = json.load(open(sys.argv[1]))["results"]
 med = {x["command"]: statistics.median(x["times"]) for x in r}
+# CPU time (hyperfine's user + system means) says more than wall time on a busy machine
+cpu = {x["command"]: x["user"] + x["system"] for x in r if "user" in x}
 base = med["kin-solve"]
 for name, m in med.items():
-    print(f"{name:10s} median {m:7.3f} s" + ("" if name == "kin-solve" else f"   {m / base:6.1f}x kin-solve's time"))
-print("kin-solve: 10^6 rows under 1 s:", "yes" if base < 1.0 else "NO", f"({base:.3f} s)")
+    line = f"{name:10s} median {m:7.3f} s"
+    if name in cpu: line += f"   (cpu {cpu[name]:7.3f} s)"
+    if name != "kin-solve": line += f"   {m / base:6.1f}x kin-solve's time"
+    print(line)
+print("kin-solve: 10^6 rows under 1 s:", "yes" if base < 1.0 else "NO", f"({base:.3f} s wall, load average {open('/proc/loadavg').read().split()[0]})")
 PY
