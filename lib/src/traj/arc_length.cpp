@@ -65,7 +65,7 @@ class ArcLengthPath final : public Path {
   ArcLengthPath(std::shared_ptr<const Curve> curve, double rel_tol) : curve_(std::move(curve)) {
     const double end = curve_->tau_end();
     // a first estimate of the length sets the absolute tolerance of every panel
-    constexpr int initial = 256; // enough panels that the first guess of tau(s) is nearly exact
+    constexpr int initial = 64; // enough panels that the first guess of tau(s) is close
     double estimate = 0;
     for (int i = 0; i < initial; ++i) estimate += integrate(*curve_, end * i / initial, end * (i + 1) / initial).kronrod;
     const double tol = rel_tol * estimate;
@@ -111,7 +111,7 @@ class ArcLengthPath final : public Path {
   }
 
   // tau with s(tau) = s: Newton's method inside the panel holding s (partial integrals by the
-  // 5-point rule), from the inverse of s's quadratic model on the panel, kept in bracket
+  // 5-point rule), kept in bracket
   [[nodiscard]] double tau_of(double s) const {
     if (s <= 0) return 0;
     if (s >= length_) return tau_.back();
@@ -119,12 +119,19 @@ class ArcLengthPath final : public Path {
     const auto i = static_cast<std::size_t>(it - cum_.begin()) - 1;
     double lo = tau_[i], hi = tau_[i + 1];
     const double h = hi - lo, ds = s - cum_[i];
-    // s(tau_i + u) ~ v0*u + (v1 - v0)/(2h)*u^2
-    const double v0 = speed_[i], c = (speed_[i + 1] - v0) / (2 * h);
-    double u = std::fabs(c) * h > 1e-12 * v0 ? 2 * ds / (v0 + std::sqrt(v0 * v0 + 4 * c * ds)) : ds / v0;
+    // first guess: invert the cubic Hermite model of s on the panel (ends and slopes exact),
+    // s(tau_i + u) ~ v0*u + c2*u^2 + c3*u^3, by Newton's method on the cubic
+    const double v0 = speed_[i], v1 = speed_[i + 1], S = cum_[i + 1] - cum_[i];
+    const double c2 = (3 * S / h - 2 * v0 - v1) / h, c3 = (v0 + v1 - 2 * S / h) / (h * h);
+    double u = ds / S * h;
+    for (int j = 0; j < 4; ++j) {
+      const double slope = v0 + u * (2 * c2 + 3 * c3 * u);
+      if (!(slope > 0)) break;
+      u -= (u * (v0 + u * (c2 + c3 * u)) - ds) / slope;
+    }
     double tau = std::clamp(tau_[i] + u, lo, hi);
     // Newton's error after a step d is about k*d^2, k = |s''|/(2 s') (taken twice, from the panel)
-    const double k = std::fabs(speed_[i + 1] - v0) / (h * std::min(v0, speed_[i + 1]));
+    const double k = std::fabs(v1 - v0) / (h * std::min(v0, v1));
     for (int iter = 0; iter < 30; ++iter) {
       const double g = integrate5(*curve_, tau_[i], tau) - ds;
       if (g > 0) hi = tau;

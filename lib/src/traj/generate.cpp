@@ -100,6 +100,8 @@ Plan make_plan(const GenerateOptions& o, std::istream& in, const std::string& in
   } else if (shape == "rotate") {
     // a turn in place with its own trapezoid (thesis 7.2.1: 30 degrees, alpha 0.015, omega 0.075)
     if (!(o.angle_rad != 0) || !std::isfinite(o.angle_rad)) fail_usage(fmt::format("--angle {} is not a nonzero angle in rad", o.angle_rad));
+    if (o.limits.j_max > 0)
+      fail_usage("rotate: --jmax limits the jerk along a path; a turn in place is shaped by --omega-max and --alpha-max");
     if (std::isinf(o.omega_max) || std::isinf(o.alpha_max))
       fail_usage("rotate needs --omega-max and --alpha-max (e.g. --omega-max 0.075 --alpha-max 0.015)");
     Move m;

@@ -52,6 +52,12 @@ TEST_CASE("bad input: exit 2 or 65 and nothing written") {
   GenerateOptions rot = shape("rotate");
   rot.angle_rad = 1; // no limits given
   CHECK(run(rot).first == rig::Exit::usage);
+  rot.omega_max = 0.1, rot.alpha_max = 0.1;
+  CHECK(run(rot).first == rig::Exit::ok);
+  rot.limits.j_max = 1; // a path's jerk limit means nothing to a turn
+  CHECK(run(rot).first == rig::Exit::usage);
+  rot.limits.j_max = 0, rot.omega_max = -1;
+  CHECK(run(rot).first == rig::Exit::usage);
   CHECK(run(shape("hold")).first == rig::Exit::usage);
   CHECK(run(shape("spiral")).first == rig::Exit::usage);
 }

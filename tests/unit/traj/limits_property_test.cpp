@@ -75,8 +75,8 @@ Case random_case(std::mt19937_64& rng) {
   if (u(rng) < 0.3) c.limits.v_end = std::min(c.limits.v_max, std::sqrt(c.limits.a_max * L)) * u(rng);
   if (u(rng) < 0.2) c.heading.mode = HeadingSpec::Mode::fixed, c.heading.fixed_rad = between(-3, 3);
   if (u(rng) < 0.5) {
-    c.heading.omega_max = scale(0.05, 5);
-    c.heading.alpha_max = scale(0.05, 20);
+    c.heading.omega_max = scale(0.2, 5);
+    c.heading.alpha_max = scale(0.2, 20);
   }
   return c;
 }
