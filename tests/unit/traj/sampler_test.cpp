@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "fixture.hpp"
 #include "rig/io/error.hpp"
 #include "rig/traj/sampler.hpp"
 
@@ -101,4 +102,17 @@ TEST_CASE("--filter-hz smooths velocities at the real sample rate and keeps thei
   CHECK(worst_jump < worst_jump_raw / 10);
   // positions are not filtered
   CHECK(s.back().x == 2);
+}
+
+TEST_CASE("--filter-hz 1 on a line sampled at 10 Hz equals Octave's filtfilt and gradient to 1e-12") {
+  auto s = sample_all(line_plan(1, {.v_max = 0.5, .a_max = 0.5}, 0.1, 4));
+  const auto t = rig::test::fixture("filter_line.csv");
+  REQUIRE(s.size() == t.rows());
+  for (std::size_t k = 0; k < s.size(); ++k) CHECK(s[k].vx == doctest::Approx(rig::test::column_value(t, "v", k)).epsilon(1e-15));
+  filter_velocities(s, 1, 0.1);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    CHECK(std::fabs(s[k].vx - rig::test::column_value(t, "v_filtered", k)) < 1e-12);
+    CHECK(std::fabs(s[k].ax - rig::test::column_value(t, "a_filtered", k)) < 1e-12);
+    CHECK(s[k].vy == 0);
+  }
 }
