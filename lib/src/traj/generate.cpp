@@ -39,6 +39,8 @@ Move path_move(PathPtr path, const ProfileLimits& limits) {
 
 std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, const std::string& in_name) {
   if (o.points.empty()) return read_waypoints(in, in_name);
+  if (!o.input.empty() && o.input != "-")
+    fail_usage(fmt::format("--points and the waypoint file '{}' both give the waypoints; expected one of them", o.input));
   std::vector<Waypoint> pts;
   for (std::size_t i = 0; i < o.points.size(); ++i)
     pts.push_back({parse_point(o.points[i], "--points"), Where{fmt::format("--points (point {})", i + 1)}});
