@@ -80,6 +80,10 @@ void write_json(std::span<const Sample> samples, std::ostream& out, const Export
   doc["samples"] = samples.size();
   doc["length_m"] = info.length_m;
   doc["motion_time_s"] = info.motion_time_s;
+  const ProfileLimits& l = info.limits;
+  doc["limits"] = {{"v_max", l.v_max}, {"a_max", l.a_max}, {"v_start", l.v_start}, {"v_end", l.v_end}};
+  if (l.j_max > 0) doc["limits"]["j_max"] = l.j_max;
+  doc["heading"] = info.heading;
   doc["columns"] = io::Json(std::vector<std::string>(sample_columns.begin(), sample_columns.end()));
   // one array per column, keyed by its name
   io::Json data = io::Json::object();

@@ -135,7 +135,9 @@ int generate(const GenerateOptions& o, std::istream& in, const std::string& in_n
                   .length_m = 0,
                   .motion_time_s = sampler.motion_time_s(),
                   .precision = o.precision,
-                  .name = o.name};
+                  .name = o.name,
+                  .limits = o.limits,
+                  .heading = o.heading};
   for (const Move& m : plan.moves)
     if (m.path) info.length_m += m.path->length();
   if (o.filter_hz > 0) butter_lowpass(2, o.filter_hz, 1.0 / plan.period_s); // checks the cutoff before sampling

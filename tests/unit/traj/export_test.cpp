@@ -16,7 +16,14 @@ std::vector<Sample> samples() {
   p.period_s = 0.5;
   return sample_all(p);
 }
-ExportInfo info() { return {.provenance = "# gen-trajectory 0.1.0 line --to 1,0", .shape = "line", .period_s = 0.5, .length_m = 1, .motion_time_s = 4}; }
+ExportInfo info() {
+  return {.provenance = "# gen-trajectory 0.1.0 line --to 1,0",
+          .shape = "line",
+          .period_s = 0.5,
+          .length_m = 1,
+          .motion_time_s = 4,
+          .limits = {.v_max = 0.5, .a_max = 0.25}};
+}
 } // namespace
 
 TEST_CASE("csv: provenance comment, the eleven columns, rows that read back exactly") {
@@ -44,6 +51,8 @@ TEST_CASE("json: a rig.trajectory/1 document with one array per column") {
   CHECK(doc.json["data"]["x"].size() == s.size());
   CHECK(doc.json["data"]["x"].back() == 1.0);
   CHECK(doc.json["provenance"] == "gen-trajectory 0.1.0 line --to 1,0");
+  CHECK(doc.json["limits"]["v_max"] == 0.5);
+  CHECK(doc.json["heading"] == "tangent");
 }
 
 TEST_CASE("header: #defines of count and period, const float arrays, valid literals") {

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "rig/traj/profile.hpp"
 #include "rig/traj/sampler.hpp"
 
 namespace rig::traj {
@@ -23,13 +24,16 @@ struct ExportInfo {
   double motion_time_s = 0;
   int precision = 0;       //!< significant digits, 0 = shortest round trip
   std::string name = "traj"; //!< C identifier prefix for the header
+  ProfileLimits limits;      //!< the timing limits the trajectory was made with
+  std::string heading = "tangent";
 };
 
 //! CSV with the columns of sample_columns, streamed from the sampler.
 void write_csv(Sampler& sampler, std::ostream& out, const ExportInfo& info);
 //! CSV of samples in memory.
 void write_csv(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info);
-//! {"schema": "rig.trajectory/1", ..., "columns": [...], "data": {"t": [...], ...}}.
+//! {"schema": "rig.trajectory/1", "period_s", "samples", "length_m", "motion_time_s", "limits",
+//! "heading", "columns": [...], "data": {"t": [...], ...}}.
 void write_json(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info);
 //! A C header (thesis 5.1.1): #defines of the sample count and period, one const float array per column.
 void write_c_header(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info);
