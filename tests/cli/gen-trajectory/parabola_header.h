@@ -1,5 +1,4 @@
-/* gen-trajectory 0.1.0 parabola --vmax 0.06 --amax 0.002 --dt 2 --format header --name ref */
-/* reference trajectory: shape parabola, length 2.581981092610056 m, motion 73.0330182101676 s; columns in SI, world frame */
+/* reference trajectory: shape parabola, length 2.5819810926100555 m, motion 73.0330182101676 s; columns in SI, world frame */
 #ifndef REF_TRAJECTORY_H
 #define REF_TRAJECTORY_H
 
