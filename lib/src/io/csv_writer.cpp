@@ -16,18 +16,19 @@ struct CsvWriter::Buffer {
 namespace {
 constexpr std::size_t stream_chunk_bytes = 1u << 20;
 
+// writes one number at out; `end`, if given, receives the iterator past it
 template <typename Out>
-void format_number(Out out, double value, int precision) {
+void format_number(Out out, double value, int precision, Out* end = nullptr) {
   if (value == 0.0) value = 0.0; // print -0 as 0
+  Out past = out;
   // whole numbers below 1e15 (flags, counts) print as "{}" prints them, without the float path
-  if (precision == 0 && std::fabs(value) < 1e15 && value == std::trunc(value)) {
-    fmt::format_to(out, FMT_COMPILE("{}"), static_cast<long long>(value));
-    return;
-  }
-  if (precision > 0)
-    fmt::format_to(out, "{:.{}g}", value, precision);
+  if (precision == 0 && std::fabs(value) < 1e15 && value == std::trunc(value))
+    past = fmt::format_to(out, FMT_COMPILE("{}"), static_cast<long long>(value));
+  else if (precision > 0)
+    past = fmt::format_to(out, "{:.{}g}", value, precision);
   else
-    fmt::format_to(out, FMT_COMPILE("{}"), value); // the same text as "{}", without parsing it per number
+    past = fmt::format_to(out, FMT_COMPILE("{}"), value); // the same text as "{}", without parsing it per number
+  if (end != nullptr) *end = past;
 }
 } // namespace
 
@@ -79,10 +80,19 @@ void CsvWriter::header(std::initializer_list<std::string_view> names) {
 
 void CsvWriter::row(std::span<const double> values) {
   auto& text = buf_->text;
-  auto out = fmt::appender(text); // straight into the buffer, not through a back_insert_iterator's copy
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i != 0) text.push_back(',');
-    format_number(out, values[i], options_.precision);
+    if (options_.precision == 0) {
+      // shortest text straight into room at the end of the buffer: a plain pointer lets fmt
+      // inline its copies (at most 24 characters: "-2.2250738585072014e-308")
+      const std::size_t at = text.size();
+      text.resize(at + 32);
+      char* end = text.data() + at;
+      format_number(end, values[i], 0, &end);
+      text.resize(static_cast<std::size_t>(end - text.data()));
+    } else {
+      format_number(fmt::appender(text), values[i], options_.precision);
+    }
   }
   text.push_back('\n');
   ++rows_;
