@@ -13,10 +13,12 @@ constexpr double pi = std::numbers::pi;
 // largest moves closer than this are a tie, broken robot-wide (e.g. all legs exactly 90 deg)
 constexpr double tie_rad = 1e-9;
 
+// the angle dir + 2 pi k nearest `current` (exactly dir when k = 0)
+double nearest_turn(double current, double dir) { return dir + 2 * pi * std::round((current - dir) / (2 * pi)); }
+
 // the angle of direction `dir` inside [lo, hi] nearest `current`, if there is one
 std::optional<double> nearest_in_range(double current, double dir, double lo, double hi) {
-  // dir + 2 pi k nearest current (exactly dir when k = 0)
-  const double near = dir + 2 * pi * std::round((current - dir) / (2 * pi));
+  const double near = nearest_turn(current, dir);
   std::optional<double> best;
   for (const double a : {near, near - 2 * pi, near + 2 * pi}) {
     if (a < lo || a > hi) continue;
@@ -85,38 +87,48 @@ double desaturation_scale(const Model& model, const std::array<Eigen::Vector2d, 
 void choose_steering(const Model& model, const std::array<double, leg_count>& current_rad,
                      const std::array<WheelCommand, leg_count>& wanted, const std::array<bool, leg_count>& moving,
                      std::array<double, leg_count>& steer_rad, std::array<double, leg_count>& wheel_mps) {
-  // per leg: candidate 0 steers theta0 with the wheel forward, candidate 1 theta0 + pi reversed
+  // write the choice: bit l of `flips` reverses leg l's wheel; held legs keep their angle
+  auto apply = [&](int flips, const auto& angle_of) {
+    for (std::size_t l = 0; l < steer_rad.size(); ++l) {
+      if (!moving[l]) {
+        steer_rad[l] = current_rad[l];
+        wheel_mps[l] = 0;
+        continue;
+      }
+      const bool flip = ((flips >> l) & 1) != 0;
+      steer_rad[l] = angle_of(l, flip);
+      wheel_mps[l] = flip ? -wanted[l].wheel_mps : wanted[l].wheel_mps;
+    }
+  };
+  // the usual case: every moving leg has exactly one choice in range within pi/2 of where it is
+  // (theta0 or theta0 + pi, at the turn nearest the current angle), which is then the robot-wide
+  // best: the only choice with no hip past pi/2
+  std::array<double, leg_count> quick{};
+  int flips = 0;
+  bool unique = true;
+  for (std::size_t l = 0; l < quick.size() && unique; ++l) {
+    if (!moving[l]) continue;
+    const double c = current_rad[l];
+    auto near = [&](double a) { return std::fabs(a - c) <= pi / 2 - tie_rad && a >= model.steer_min_rad && a <= model.steer_max_rad; };
+    const double a0 = nearest_turn(c, wanted[l].steer_rad), a1 = nearest_turn(c, flipped(wanted[l].steer_rad));
+    unique = near(a0) != near(a1);
+    quick[l] = near(a0) ? a0 : a1;
+    if (!near(a0)) flips |= 1 << l;
+  }
+  if (unique) {
+    apply(flips, [&](std::size_t l, bool) { return quick[l]; });
+    return;
+  }
+  // otherwise score the 16 choices: per leg, candidate 0 steers theta0 with the wheel forward,
+  // candidate 1 theta0 + pi reversed, each at its angle in range nearest the current one
   std::array<std::array<std::optional<double>, 2>, leg_count> angle;
   for (std::size_t l = 0; l < angle.size(); ++l) {
     if (!moving[l]) continue;
     angle[l][0] = nearest_in_range(current_rad[l], wanted[l].steer_rad, model.steer_min_rad, model.steer_max_rad);
     angle[l][1] = nearest_in_range(current_rad[l], flipped(wanted[l].steer_rad), model.steer_min_rad, model.steer_max_rad);
   }
-  // the usual case: every moving leg has exactly one choice in range within pi/2 of where it is,
-  // which is then the robot-wide best (the only choice with no hip past pi/2)
-  auto near = [&](std::size_t l, int flip) {
-    const auto& a = angle[l][static_cast<std::size_t>(flip)];
-    return a && std::fabs(*a - current_rad[l]) <= pi / 2 - tie_rad;
-  };
-  int best = 0;
-  bool unique = true;
-  for (std::size_t l = 0; l < angle.size() && unique; ++l) {
-    if (!moving[l]) continue;
-    unique = near(l, 0) != near(l, 1);
-    if (near(l, 1)) best |= 1 << l;
-  }
-  if (!unique) best = best_choice(angle, current_rad, moving);
   // a range at least pi wide (parse_model) always leaves one choice per leg
-  for (std::size_t l = 0; l < angle.size(); ++l) {
-    const int flip = (best >> l) & 1;
-    if (!moving[l]) {
-      steer_rad[l] = current_rad[l];
-      wheel_mps[l] = 0;
-      continue;
-    }
-    steer_rad[l] = *angle[l][static_cast<std::size_t>(flip)];
-    wheel_mps[l] = flip != 0 ? -wanted[l].wheel_mps : wanted[l].wheel_mps;
-  }
+  apply(best_choice(angle, current_rad, moving), [&](std::size_t l, bool flip) { return *angle[l][flip ? 1 : 0]; });
 }
 
 SteerCommand steer(const Model& model, const SteerOptions& options, SteerState& state, const Twist& twist,
