@@ -89,10 +89,18 @@ bool CsvReader::read_line(std::string_view& line) {
       carry_in_use_ = true;
       return true;
     }
-    in_.read(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-    end_ = static_cast<std::size_t>(in_.gcount());
-    if (in_.bad()) fail_io("cannot read the input", Where{name_, 0, 0});
-    if (end_ < buffer_.size()) eof_ = true;
+    // take what the stream has without waiting for a whole chunk, so rows from a live pipe
+    // are handed out as they arrive; block only when nothing at all is there
+    std::streambuf* sb = in_.rdbuf();
+    std::streamsize avail = sb->in_avail();
+    if (avail <= 0) {
+      if (sb->sgetc() == std::char_traits<char>::eof()) {
+        eof_ = true;
+        continue;
+      }
+      avail = std::max<std::streamsize>(sb->in_avail(), 1);
+    }
+    end_ = static_cast<std::size_t>(sb->sgetn(buffer_.data(), std::min<std::streamsize>(avail, static_cast<std::streamsize>(buffer_.size()))));
   }
 }
 

@@ -88,3 +88,33 @@ TEST_CASE("read_table: columns of a whole table") {
   CHECK(t.data[*t.find("x")][1] == 4.0);
   CHECK(t.comments.size() == 1);
 }
+
+namespace {
+// a stream whose data arrives in pieces, like a live pipe: it counts how often the reader
+// had to wait for more
+struct PipeBuf : std::streambuf {
+  std::vector<std::string> pieces;
+  std::size_t next_piece = 0;
+  int waits = 0;
+  int_type underflow() override {
+    ++waits;
+    if (next_piece == pieces.size()) return traits_type::eof();
+    std::string& p = pieces[next_piece++];
+    setg(p.data(), p.data(), p.data() + p.size());
+    return traits_type::to_int_type(p[0]);
+  }
+};
+} // namespace
+
+TEST_CASE("reader: a row is handed out as soon as its line has arrived") {
+  PipeBuf buf;
+  buf.pieces = {"t,x\n0,1\n", "1,2\n"};
+  std::istream in(&buf);
+  CsvReader r(in, "pipe");
+  REQUIRE(r.next());
+  CHECK(r[1] == 1.0);
+  CHECK(buf.waits == 1); // the first piece only: it did not wait for the second to fill a chunk
+  REQUIRE(r.next());
+  CHECK(r[1] == 2.0);
+  CHECK_FALSE(r.next());
+}
