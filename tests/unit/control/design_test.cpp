@@ -1,0 +1,116 @@
+// The thesis's LQI design against Octave's lqr, the shipped design document, and the design
+// options (integral scale, discrete time, lqrd, Bryson weights).
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <doctest/doctest.h>
+
+#include "fixture.hpp"
+#include "rig/control/design.hpp"
+#include "rig/control/lqr.hpp"
+#include "rig/io/cli.hpp"
+
+using namespace rig::control;
+
+namespace {
+Design thesis() { return read_design(rig::io::load_json(rig::io::find_model("airsat-lqi").string())); }
+} // namespace
+
+TEST_CASE("the thesis's LQI design matches Octave's lqr to 1e-9 relative") {
+  const auto oct = rig::test::fixture("thesis_lqr_octave.json");
+  // the same plant as the Octave script: Iz from the frame
+  const Design d = thesis();
+  CHECK(d.plant.model.B(5, 2) == doctest::Approx(1.0 / oct["inertia_kgm2"].get<double>()).epsilon(1e-15));
+  const Gains g = design_gains(d);
+  const Eigen::MatrixXd K = rig::test::matrix(oct["K"]);
+  const Eigen::MatrixXd X = rig::test::matrix(oct["X"]);
+  CHECK(rig::test::rel_diff(g.solution.K, K) < 1e-9);
+  CHECK(rig::test::rel_diff(g.solution.X, X) < 1e-9);
+  CHECK(g.solution.residual < 1e-14);
+  // each gain entry that matters, not only the norm
+  for (Eigen::Index i = 0; i < K.rows(); ++i)
+    for (Eigen::Index j = 0; j < K.cols(); ++j)
+      if (std::abs(K(i, j)) > 1e-12) CHECK(g.solution.K(i, j) == doctest::Approx(K(i, j)).epsilon(1e-9));
+  CHECK(g.K_state.cols() == 6);
+  CHECK(g.K_integral.cols() == 3);
+  CHECK(g.method == "lqi-continuous");
+  for (Eigen::Index i = 0; i < g.solution.poles.size(); ++i) CHECK(g.solution.poles(i).real() < 0);
+}
+
+TEST_CASE("integral_scale multiplies only K_integral, and is echoed") {
+  Design d = thesis();
+  const Gains g1 = design_gains(d);
+  d.integral_scale = 1e-4;
+  const Gains g2 = design_gains(d);
+  CHECK(rig::test::rel_diff(g2.K_integral, 1e-4 * g1.K_integral) < 1e-15);
+  CHECK(rig::test::rel_diff(g2.K_state, g1.K_state) < 1e-15);
+  CHECK(rig::test::rel_diff(g2.solution.K, g1.solution.K) < 1e-15);
+  CHECK(gains_json(g2, "test")["integral_scale"].get<double>() == 1e-4);
+}
+
+TEST_CASE("discrete LQI at 10 Hz: a stable closed loop whose gain tends to the continuous one as dt -> 0") {
+  Design d = thesis();
+  d.dt_s = 0.1;
+  const Gains g = design_gains(d);
+  CHECK(g.method == "lqi-discrete-zoh");
+  for (Eigen::Index i = 0; i < g.solution.poles.size(); ++i) CHECK(std::abs(g.solution.poles(i)) < 1.0);
+  // the integrator rows: z[k+1] = z[k] - dt C x[k]
+  CHECK(g.A(6, 0) == doctest::Approx(-0.1));
+  CHECK(g.A(6, 6) == 1.0);
+  d.dt_s.reset();
+  const Gains cont = design_gains(d);
+  // lqrd samples the cost with the plant, so its gain tends to the continuous one as dt -> 0
+  d.dt_s = 1e-3;
+  d.discretization = "lqrd";
+  const Gains lq = design_gains(d);
+  CHECK(lq.method == "lqi-lqrd");
+  CHECK(rig::test::rel_diff(lq.K_state, cont.K_state) < 0.05);
+  CHECK(lq.solution.residual < 1e-12);
+}
+
+TEST_CASE("lqrd's discrete cost of a double integrator (Van Loan) against its closed form") {
+  // A = [0 1; 0 0], B = [0; 1], Q = I, R = 1, dt = h: Qd = [h, h^2/2; h^2/2, h + h^3/3],
+  // Nd = [h^3/6; h^2/2 + h^4/8], Rd = 1 h + h^3/3 + h^5/20 (integrals of e^{Fs}' W e^{Fs})
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, 0, 0;
+  B << 0, 1;
+  const double h = 0.2;
+  const DiscreteCost c = discretize_cost(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(1, 1),
+                                         Eigen::MatrixXd::Zero(2, 1), h);
+  CHECK(c.Qd(0, 0) == doctest::Approx(h).epsilon(1e-14));
+  CHECK(c.Qd(0, 1) == doctest::Approx(h * h / 2).epsilon(1e-14));
+  CHECK(c.Qd(1, 1) == doctest::Approx(h + h * h * h / 3).epsilon(1e-14));
+  CHECK(c.Nd(0, 0) == doctest::Approx(h * h * h / 6).epsilon(1e-14));
+  CHECK(c.Nd(1, 0) == doctest::Approx(h * h / 2 + std::pow(h, 4) / 8).epsilon(1e-14));
+  CHECK(c.Rd(0, 0) == doctest::Approx(h + std::pow(h, 3) / 3 + std::pow(h, 5) / 20).epsilon(1e-14));
+}
+
+TEST_CASE("Bryson's rule: the thesis's Table 7.1 maxima give diag(1/max^2); a bad maximum names its index") {
+  Eigen::VectorXd e(9), u(3);
+  e << 0.04, 0.04, 1, 0.004, 0.004, 0.1, 0.04, 0.04, 100;
+  u << 0.16, 0.16, 0.15;
+  const Weights w = bryson(e, u);
+  CHECK(w.Q(0, 0) == doctest::Approx(625));
+  CHECK(w.Q(3, 3) == doctest::Approx(62500));
+  CHECK(w.Q(8, 8) == doctest::Approx(1e-4));
+  CHECK(w.R(2, 2) == doctest::Approx(1 / 0.0225));
+  CHECK(w.Q(0, 1) == 0.0);
+  e(4) = 0;
+  CHECK_THROWS_WITH_AS(bryson(e, u), doctest::Contains("max_errors[4]"), rig::Error);
+}
+
+TEST_CASE("the default design of --plant airsat is the thesis design") {
+  const Design d = default_design(load_plant("airsat"));
+  const Gains a = design_gains(d), b = design_gains(thesis());
+  CHECK(rig::test::rel_diff(a.solution.K, b.solution.K) == 0.0);
+  CHECK(d.integrated == std::vector<std::string>{"x", "y", "theta"});
+}
+
+TEST_CASE("the non-rigid joint: a stable discrete LQI from its shipped design") {
+  const Design d = read_design(rig::io::load_json(rig::io::find_model("joint-lqi").string()));
+  const Gains g = design_gains(d);
+  REQUIRE(d.dt_s.has_value());
+  for (Eigen::Index i = 0; i < g.solution.poles.size(); ++i) CHECK(std::abs(g.solution.poles(i)) < 1.0);
+  CHECK(g.K_integral.cols() == 1);
+  CHECK(g.solution.residual < 1e-12);
+}
