@@ -23,9 +23,14 @@ void write(const std::string& output, OrderedJson doc, int precision) {
   out.commit();
 }
 
+// a JSON document; a number too large for a double is a data error, not a crash of the parser
 Document read_input(const std::string& input) {
   io::Input in(input);
-  return io::read_json(in.stream(), in.name());
+  try {
+    return io::read_json(in.stream(), in.name());
+  } catch (const nlohmann::json::out_of_range& e) {
+    fail_data(fmt::format("a number is out of the range of a double: {}", e.what()), Where{in.name()});
+  }
 }
 
 std::string generator(const std::string& provenance) {
@@ -65,8 +70,8 @@ int run_design(const DesignOptions& o, const std::string& provenance) {
     fail_usage(fmt::format("--format {}: expected json or header", o.format));
   Design d;
   if (!o.document.empty()) {
-    io::Document doc = io::load_json(io::find_model(o.document).string());
-    doc.name = o.document; // diagnostics and output name the document as the user did
+    io::Document doc = o.document == "-" ? read_input("-") : read_input(io::find_model(o.document).string());
+    if (o.document != "-") doc.name = o.document; // diagnostics and output name the document as given
     d = read_design(doc);
     if (!o.plant.empty()) d.plant = load_plant(o.plant);
   } else if (!o.plant.empty()) {
@@ -83,7 +88,7 @@ int run_design(const DesignOptions& o, const std::string& provenance) {
   const Gains g = design_gains(d);
   if (o.format == "header") {
     io::Output out(o.output);
-    out.stream() << gains_header(g, generator(provenance), o.prefix);
+    out.stream() << gains_header(g, generator(provenance), o.prefix, o.precision);
     out.commit();
     return 0;
   }

@@ -10,12 +10,12 @@ namespace rig::control {
 
 namespace {
 
-std::string c_array(const std::string& name, const Eigen::MatrixXd& M) {
+std::string c_array(const std::string& name, const Eigen::MatrixXd& M, int digits) {
   std::string out = fmt::format("static const RIG_GAINS_SCALAR {}[{}][{}] = {{\n", name, M.rows(), M.cols());
   for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    out += "  {";
-    for (Eigen::Index j = 0; j < M.cols(); ++j) out += fmt::format("{}{}", j ? ", " : "", fmt::format("{:.17g}", M(i, j)));
-    out += i + 1 < M.rows() ? "},\n" : "}\n";
+    out += "  { ";
+    for (Eigen::Index j = 0; j < M.cols(); ++j) out += fmt::format("{}{}", j ? ", " : "", fmt::format("{:.{}g}", M(i, j), digits));
+    out += i + 1 < M.rows() ? " },\n" : " }\n";
   }
   return out + "};\n";
 }
@@ -49,7 +49,8 @@ OrderedJson gains_json(const Gains& g, const std::string& generator) {
   return j;
 }
 
-std::string gains_header(const Gains& g, const std::string& generator, const std::string& prefix) {
+std::string gains_header(const Gains& g, const std::string& generator, const std::string& prefix, int precision) {
+  const int digits = precision > 0 ? precision : 17;
   std::string p = prefix;
   if (p.empty()) {
     for (char c : g.plant) p += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(c)) : '_';
@@ -64,9 +65,9 @@ std::string gains_header(const Gains& g, const std::string& generator, const std
   out += "#pragma once\n#ifndef RIG_GAINS_SCALAR\n#define RIG_GAINS_SCALAR float\n#endif\n\n";
   out += fmt::format("#define {}STATES {}\n#define {}INPUTS {}\n#define {}INTEGRATED {}\n", p, g.K_state.cols(), p,
                      g.K_state.rows(), p, g.K_integral.cols());
-  out += fmt::format("static const RIG_GAINS_SCALAR {}DT_S = {};\n", p, g.dt_s ? fmt::format("{:.17g}", *g.dt_s) : "0");
-  out += c_array(p + "K_STATE", g.K_state);
-  if (g.K_integral.cols() > 0) out += c_array(p + "K_INTEGRAL", g.K_integral);
+  out += fmt::format("static const RIG_GAINS_SCALAR {}DT_S = {};\n", p, g.dt_s ? fmt::format("{:.{}g}", *g.dt_s, digits) : "0");
+  out += c_array(p + "K_STATE", g.K_state, digits);
+  if (g.K_integral.cols() > 0) out += c_array(p + "K_INTEGRAL", g.K_integral, digits);
   return out;
 }
 

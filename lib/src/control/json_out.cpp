@@ -1,4 +1,4 @@
-// Readable output documents: a matrix is printed one row per line, scalars and short arrays
+// Readable output documents: a matrix is printed one row per line, scalars and flat arrays
 // inline, so a gains file reads (and diffs) like the matrices it holds.
 #include <ostream>
 #include <string>
@@ -22,15 +22,20 @@ bool is_flat(const OrderedJson& j) {
 void emit(std::string& out, const OrderedJson& j, int indent) {
   const std::string pad(static_cast<std::size_t>(indent), ' ');
   const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
-  if (is_flat(j) || j.empty()) {
-    // inline, with a space after each comma between elements: [1, 2]
-    const std::string d = j.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
-    bool in_string = false;
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      if (d[i] == '"' && (i == 0 || d[i - 1] != '\\')) in_string = !in_string;
-      out += d[i];
-      if (d[i] == ',' && !in_string) out += ' ';
+  if (j.is_array() && is_flat(j)) {
+    // inline with spaces inside the brackets, "[ 1, 2 ]", so every number stands alone between
+    // separators (golden-file tolerances compare fields split at spaces and commas)
+    if (j.empty()) {
+      out += "[]";
+      return;
     }
+    out += "[ ";
+    for (std::size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + j[i].dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
+    out += " ]";
+    return;
+  }
+  if (is_flat(j) || j.empty()) {
+    out += j.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
     return;
   }
   if (j.is_array()) {

@@ -44,7 +44,8 @@ Gains design_gains(const Design& d);
 
 //! The rig.gains/1 document of a design.
 OrderedJson gains_json(const Gains& g, const std::string& generator);
-//! The gains as a C header for the boards (arrays of RIG_GAINS_SCALAR, float by default).
-std::string gains_header(const Gains& g, const std::string& generator, const std::string& prefix);
+//! The gains as a C header for the boards (arrays of RIG_GAINS_SCALAR, float by default), numbers
+//! with `precision` significant digits (0: 17, enough to read back the same double).
+std::string gains_header(const Gains& g, const std::string& generator, const std::string& prefix, int precision = 0);
 
 } // namespace rig::control
