@@ -5,6 +5,7 @@
 // lacks. SDA works on the symplectic pencil's structure directly with one LU per step, needs no
 // inverse of A (unlike the sign function of the Cayley transform), and converges quadratically
 // when no eigenvalue lies on the unit circle. Newton steps (each a Stein equation) then polish X.
+// A stable closed loop proves (A, B) stabilizable, so the PBH test runs only to explain a failure.
 #include <cmath>
 
 #include <Eigen/Cholesky>
@@ -27,17 +28,22 @@ MatrixXd gain(const RiccatiProblem& p, const MatrixXd& X) {
   return W.ldlt().solve(p.B.transpose() * X * p.A + p.N.transpose());
 }
 
-} // namespace
-
-RiccatiSolution dare(RiccatiProblem p, const Where& where) {
-  validate(p, where);
-  const Eigen::Index n = p.A.rows();
-
+// the reason there is no stabilizing solution: an uncontrollable mode outside the unit circle
+// (PBH), else eigenvalues of the symplectic pencil on or near the unit circle
+[[noreturn]] void no_solution(const RiccatiProblem& p, const std::string& what) {
   if (const auto bad = uncontrollable_modes(p.A, p.B, true, false); !bad.empty())
     fail_operation(fmt::format("no stabilizing solution: (A, B) is not stabilizable, the mode at {}{:+}i (|lambda| = {:.6g}) "
                                "cannot be moved by B (PBH margin {:.3g})",
                                bad.front().eigenvalue.real(), bad.front().eigenvalue.imag(), std::abs(bad.front().eigenvalue),
                                bad.front().margin));
+  fail_operation("no stabilizing solution: " + what);
+}
+
+} // namespace
+
+RiccatiSolution dare(RiccatiProblem p, const Where& where) {
+  validate(p, where);
+  const Eigen::Index n = p.A.rows();
 
   // remove the cross term: A_r = A - B R^-1 N', Q_r = Q - N R^-1 N', G = B R^-1 B'
   const Eigen::LLT<MatrixXd> llt(p.R);
@@ -71,15 +77,17 @@ RiccatiSolution dare(RiccatiProblem p, const Where& where) {
     }
   }
   if (!converged)
-    fail_operation("no stabilizing solution: the symplectic pencil has eigenvalues on (or too near) the unit circle");
+    no_solution(p, "the symplectic pencil has eigenvalues on (or too near) the unit circle");
   MatrixXd X = H;
 
   // Newton refinement: (A - B K)' D (A - B K) - D = -Res(X), kept while it helps
+  // the closed loop's Schur form is computed once: later steps reuse it (simplified Newton,
+  // converging at the rate ||dX|| cond, which is tiny once X is close)
   detail::Residual r = detail::dare_residual_ext(p, X);
-  for (int k = 0; k < 8 && r.relative > 0; ++k) {
-    const MatrixXd Acl = p.A - p.B * gain(p, X);
+  const SchurSolver closed_loop(p.A - p.B * gain(p, X));
+  for (int k = 0; k < 8 && r.relative > 0 && closed_loop.ok(); ++k) {
     MatrixXd D;
-    if (!solve_stein(Acl, -r.matrix, D)) break;
+    if (!closed_loop.stein(-r.matrix, D)) break;
     MatrixXd X1 = X + D;
     X1 = 0.5 * (X1 + X1.transpose()).eval();
     detail::Residual r1 = detail::dare_residual_ext(p, X1);
@@ -87,7 +95,7 @@ RiccatiSolution dare(RiccatiProblem p, const Where& where) {
     X.swap(X1);
     r = std::move(r1);
     ++sol.refinements;
-    if (D.norm() <= 1e-16 * X.norm()) break; // the step no longer changes X
+    if (D.norm() <= 4e-16 * X.norm()) break; // the step no longer changes X
   }
 
   sol.X = X;
@@ -97,8 +105,8 @@ RiccatiSolution dare(RiccatiProblem p, const Where& where) {
   sol.method = "dare-sda-newton";
   for (Eigen::Index i = 0; i < n; ++i)
     if (!(std::abs(sol.poles(i)) < 1.0))
-      fail_operation(fmt::format("no stabilizing solution: the closed loop keeps the pole {}{:+}i with |z| = {:.6g} (pencil "
-                                 "eigenvalues on or near the unit circle)",
+      no_solution(p, fmt::format("the closed loop keeps the pole {}{:+}i with |z| = {:.6g} (pencil eigenvalues on or near "
+                                 "the unit circle)",
                                  sol.poles(i).real(), sol.poles(i).imag(), std::abs(sol.poles(i))));
   return sol;
 }
