@@ -5,4 +5,6 @@ rig_add_unit_tests(control
   ${CMAKE_CURRENT_LIST_DIR}/zoh_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lti_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lyapunov_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/place_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/place_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/pid_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/state_space_test.cpp)
