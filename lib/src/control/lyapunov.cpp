@@ -15,7 +15,9 @@ namespace rig::control {
 
 namespace {
 
+// blocks of at most 2 x 2 and their Kronecker systems of at most 4 x 4, on the stack
 using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
+using Blk = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 2>;
 
 // start and size of each diagonal block of a quasi-triangular T
 std::vector<std::pair<Eigen::Index, Eigen::Index>> blocks(const Eigen::MatrixXd& T) {
@@ -30,12 +32,19 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> blocks(const Eigen::MatrixXd&
 }
 
 // solves K vec(Y) = vec(R) for a p x q block; false if K is numerically singular
-bool solve_small(const Small& K, const Eigen::MatrixXd& R, Eigen::Index p, Eigen::Index q, double scale, Eigen::MatrixXd& Y) {
+bool solve_small(const Small& K, const Blk& R, Eigen::Index p, Eigen::Index q, double scale, Blk& Y) {
+  const double tol = 8.0 * std::numeric_limits<double>::epsilon() * scale;
+  if (p * q == 1) {
+    // 1 x 1: a scalar division (most blocks)
+    if (std::abs(K(0, 0)) <= tol) return false;
+    Y.resize(1, 1);
+    Y(0, 0) = R(0, 0) / K(0, 0);
+    return true;
+  }
   Small rhs(p * q, 1);
   for (Eigen::Index j = 0; j < q; ++j)
     for (Eigen::Index i = 0; i < p; ++i) rhs(j * p + i, 0) = R(i, j);
   const Eigen::FullPivLU<Small> lu(K);
-  const double tol = 8.0 * std::numeric_limits<double>::epsilon() * scale;
   if (std::abs(lu.matrixLU()(p * q - 1, p * q - 1)) <= tol) return false;
   const Small y = lu.solve(rhs);
   Y.resize(p, q);
@@ -45,7 +54,7 @@ bool solve_small(const Small& K, const Eigen::MatrixXd& R, Eigen::Index p, Eigen
 }
 
 // the Kronecker matrix of a' Y + Y b (stein = false) or a' Y b - Y (stein = true), vec by columns
-Small kron(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, bool stein) {
+Small kron(const Blk& a, const Blk& b, bool stein) {
   const Eigen::Index p = a.rows(), q = b.rows();
   Small K = Small::Zero(p * q, p * q);
   for (Eigen::Index j = 0; j < q; ++j)
@@ -100,13 +109,14 @@ bool SchurSolver::lyapunov(const Eigen::MatrixXd& C, Eigen::MatrixXd& Y) const {
   const double scale = std::max(T_.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
   const auto bl = blocks(T_);
   // T' Y + Y T = Ct: block (I, J) needs the blocks above it and to its left
-  Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(n, n), y;
+  Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(n, n);
+  Blk y, R;
   for (const auto& [i, p] : bl) {
     for (const auto& [j, q] : bl) {
-      Eigen::MatrixXd R = Ct.block(i, j, p, q);
+      R = Ct.block(i, j, p, q);
       if (i > 0) R.noalias() -= T_.block(0, i, i, p).transpose() * Yt.block(0, j, i, q);
       if (j > 0) R.noalias() -= Yt.block(i, 0, p, j) * T_.block(0, j, j, q);
-      if (!solve_small(kron(T_.block(i, i, p, p), T_.block(j, j, q, q), false), R, p, q, scale, y)) return false;
+      if (!solve_small(kron(Blk(T_.block(i, i, p, p)), Blk(T_.block(j, j, q, q)), false), R, p, q, scale, y)) return false;
       Yt.block(i, j, p, q) = y;
     }
   }
@@ -119,14 +129,18 @@ bool SchurSolver::stein(const Eigen::MatrixXd& C, Eigen::MatrixXd& Y) const {
   const Eigen::MatrixXd Ct = U_.transpose() * C * U_;
   const auto bl = blocks(T_);
   // T' Y T - Y = Ct, block row by block row; M = Y T holds the finished rows
-  Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n), y;
+  Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n);
+  Blk y, R, YT;
   for (const auto& [i, p] : bl) {
-    const Eigen::MatrixXd Tii = T_.block(i, i, p, p);
+    const Blk Tii = T_.block(i, i, p, p);
     for (const auto& [j, q] : bl) {
-      Eigen::MatrixXd R = Ct.block(i, j, p, q);
+      R = Ct.block(i, j, p, q);
       if (i > 0) R.noalias() -= T_.block(0, i, i, p).transpose() * M.block(0, j, i, q);
-      if (j > 0) R.noalias() -= Tii.transpose() * (Yt.block(i, 0, p, j) * T_.block(0, j, j, q));
-      if (!solve_small(kron(Tii, T_.block(j, j, q, q), true), R, p, q, 1.0, y)) return false;
+      if (j > 0) {
+        YT.noalias() = Yt.block(i, 0, p, j) * T_.block(0, j, j, q);
+        R.noalias() -= Tii.transpose() * YT;
+      }
+      if (!solve_small(kron(Tii, Blk(T_.block(j, j, q, q)), true), R, p, q, 1.0, y)) return false;
       Yt.block(i, j, p, q) = y;
     }
     M.middleRows(i, p).noalias() = Yt.middleRows(i, p) * T_;
