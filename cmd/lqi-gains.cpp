@@ -54,6 +54,8 @@ exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing 
     if (q->parsed()) return rig::control::run_dare(dare, prov);
     if (z->parsed()) return rig::control::run_c2d(c2d, prov);
     if (d->parsed() || !design.plant.empty()) return rig::control::run_design(design, prov);
-    throw CLI::CallForHelp();
+    // no subcommand: the help on stderr, a usage error
+    std::cerr << app.help();
+    return 2;
   });
 }
