@@ -53,11 +53,13 @@ OCT
 median() { sed -n 's/.*median_us \([0-9.]*\).*/\1/p'; }
 echo "== load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores (the figures are wall times)"
 echo "== in-process: one 9-state LQI design (median)"
-rig_us=$("$bin/bench-lqi-design" 3000 | median)
+rig_out=$("$bin/bench-lqi-design" 3000)
+rig_us=$(echo "$rig_out" | median)
+rig_min=$(echo "$rig_out" | sed -n "s/.*min_us \([0-9.]*\).*/\1/p")
 scipy_us=$($py "$tmp/peer.py" 3000 | median)
 octave_us=$(REPS=300 octave-cli -q "$tmp/peer.m" 2>/dev/null | median)
-printf '  rig    %9.1f us\n  scipy  %9.1f us  (%.1fx rig)\n  octave %9.1f us  (%.1fx rig)\n' \
-  "$rig_us" "$scipy_us" "$(echo "$scipy_us / $rig_us" | bc -l)" "$octave_us" "$(echo "$octave_us / $rig_us" | bc -l)"
+printf '  rig    %9.1f us  (fastest run %.1f us)\n  scipy  %9.1f us  (%.1fx rig)\n  octave %9.1f us  (%.1fx rig)\n' \
+  "$rig_us" "$rig_min" "$scipy_us" "$(echo "$scipy_us / $rig_us" | bc -l)" "$octave_us" "$(echo "$octave_us / $rig_us" | bc -l)"
 
 echo "== whole program run (median)"
 if command -v hyperfine > /dev/null; then

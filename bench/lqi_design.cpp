@@ -1,7 +1,7 @@
 // bench-lqi-design: the in-process time of the Airsat thesis's 9-state LQI design (CARE by the
 // sign function with Newton refinement, gains, poles), the job bench/lqi-gains.sh compares with
 // scipy's solve_continuous_are and Octave's lqr. Prints the median and quartiles in microseconds.
-//   bench-lqi-design [repetitions]
+//   bench-lqi-design [repetitions]   (also prints the fastest run: the figure least disturbed by other load)
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     }
     std::sort(us.begin(), us.end());
     const auto at = [&](double q) { return us[static_cast<std::size_t>(q * static_cast<double>(us.size() - 1))]; };
-    std::cout << fmt::format("median_us {:.2f} q1_us {:.2f} q3_us {:.2f} reps {} check {:.6f}\n", at(0.5), at(0.25), at(0.75), reps,
+    std::cout << fmt::format("median_us {:.2f} q1_us {:.2f} q3_us {:.2f} min_us {:.2f} reps {} check {:.6f}\n", at(0.5), at(0.25), at(0.75), us.front(), reps,
                              sink / reps);
     return 0;
   });
