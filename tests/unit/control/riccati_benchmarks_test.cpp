@@ -1,16 +1,19 @@
 // The CAREX and DAREX benchmark collections (SLICOT BB01AD/BB02AD; fixtures/make_benchmarks.py):
 // on every example with an exact solution, rig's relative error in X is no worse than the
 // better of scipy's and Octave's (fixtures/riccati_peers_octave.json), and <= 1e-12 on the
-// well-conditioned ones; without an exact solution, the residual is no worse than the peers'.
+// well-conditioned ones; without an exact solution, the residual of rig's X is no worse than that
+// of the better peer's X, all evaluated alike in extended precision.
 #include <filesystem>
 #include <fstream>
 #include <map>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "control/residual.hpp"
 #include "rig/control/riccati.hpp"
 
 namespace {
@@ -35,6 +38,11 @@ Eigen::MatrixXd mat(const Json& j) {
 bool well_conditioned(const std::string& collection, int index) {
   if (collection == "CAREX") return index == 1 || index == 2 || index == 16;
   return index == 1 || index == 5 || index == 15;
+}
+
+// the relative residual of any X, in long double (rig's own evaluation, control/residual.hpp)
+double residual_ext(const rig::control::RiccatiProblem& p, const Eigen::MatrixXd& X, bool discrete) {
+  return discrete ? rig::control::detail::dare_residual_ext(p, X).relative : rig::control::detail::care_residual_ext(p, X).relative;
 }
 
 // a rounding-level floor: errors below it are all "exact" (a few ulps of the entries)
@@ -80,17 +88,19 @@ TEST_CASE("CAREX and DAREX: rig is no worse than the better of scipy and Octave"
     } else if (coll == "CAREX" && index == 17) {
       err = std::abs(s.X(0, s.X.cols() - 1) - 1.0);
     }
-    const double best_res = std::min(sp.value("residual", 1.0), op.value("residual", 1.0));
     if (err >= 0) {
       const double best = std::min(sp.value("error", 1.0), op.value("error", 1.0));
-      MESSAGE(fmt::format("{} {:2}: error rig {:.2e} scipy {:.2e} octave {:.2e}; residual rig {:.2e} best peer {:.2e}", coll, index,
-                          err, sp.value("error", -1.0), op.value("error", -1.0), s.residual, best_res));
+      MESSAGE(fmt::format("{} {:2}: error rig {:.2e} scipy {:.2e} octave {:.2e}; residual rig {:.2e}", coll, index, err,
+                          sp.value("error", -1.0), op.value("error", -1.0), s.residual));
       CHECK(err <= std::max(best, floor_error));
       if (well_conditioned(coll, index)) CHECK(err <= 1e-12);
     } else {
-      MESSAGE(fmt::format("{} {:2}: residual rig {:.2e} scipy {:.2e} octave {:.2e}", coll, index, s.residual,
-                          sp.value("residual", -1.0), op.value("residual", -1.0)));
-      CHECK(s.residual <= std::max(best_res, floor_error));
+      // no exact solution: every solver's X (scipy's and Octave's from the fixtures) is judged by
+      // the same extended-precision residual
+      const double rs = residual_ext(prob, mat(sp["X"]), discrete), ro = residual_ext(prob, mat(op["X"]), discrete);
+      MESSAGE(fmt::format("{} {:2}: residual rig {:.2e} scipy {:.2e} octave {:.2e} (scipy's own figure {:.2e}, octave's {:.2e})",
+                          coll, index, s.residual, rs, ro, sp.value("residual", -1.0), op.value("residual", -1.0)));
+      CHECK(s.residual <= std::max(std::min(rs, ro), floor_error));
     }
     ++checked;
   }
