@@ -4,7 +4,7 @@
 # 1. in-process median of one design (CARE solve, gain, closed-loop poles):
 #    bench-lqi-design vs scipy.linalg.solve_continuous_are (+ K, eigvals) vs Octave lqr
 # 2. whole program run (hyperfine): lqi-gains design airsat-lqi vs python3 + scipy vs octave-cli;
-#    rig-startup (lqi-gains --version) is the cost of starting the process and loading librig
+#    rig-startup (lqi-gains --help) is the cost of starting the process and loading librig
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:-../build}" && pwd)
@@ -65,7 +65,7 @@ echo "== whole program run (median)"
 if command -v hyperfine > /dev/null; then
   hyperfine -N --warmup 3 --runs 30 --export-json "$tmp/h.json" \
     -n rig "$bin/lqi-gains design airsat-lqi" \
-    -n rig-startup "$bin/lqi-gains --version" \
+    -n rig-startup "$bin/lqi-gains --help" \
     -n scipy "$py $tmp/peer.py" \
     -n octave "env REPS=0 octave-cli -q $tmp/peer.m" > /dev/null 2>&1
   $py - "$tmp/h.json" <<'PY'
