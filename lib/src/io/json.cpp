@@ -48,6 +48,11 @@ Document parse_json(std::string_view text, std::string name) {
     const auto cut = what.find("syntax error");
     if (cut != std::string::npos) what = what.substr(cut);
     fail_data(fmt::format("invalid JSON: {}", what), place_of(text, byte, name));
+  } catch (const Json::exception& e) {
+    // e.g. a number too large for a double (1e999): a data error, not a crash of the run
+    std::string what = e.what();
+    const auto cut = what.find("] ");
+    fail_data(fmt::format("invalid JSON: {}", cut == std::string::npos ? what : what.substr(cut + 2)), Where{name});
   }
 }
 

@@ -51,3 +51,13 @@ TEST_CASE("json: matrices round trip") {
   const auto doc = io::parse_json(io::to_json(m).dump(), "x");
   CHECK(io::matrix(doc, doc.json, "") == m);
 }
+
+TEST_CASE("json: a number out of double range is a data error") {
+  try {
+    io::parse_json(R"({"a": 1e999})", "big.json");
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.code() == Exit::data);
+    CHECK(e.diagnostic("prog").rfind("prog: big.json", 0) == 0);
+  }
+}
