@@ -23,14 +23,10 @@ void write(const std::string& output, OrderedJson doc, int precision) {
   out.commit();
 }
 
-// a JSON document; a number too large for a double is a data error, not a crash of the parser
+// a JSON document from a path or stdin
 Document read_input(const std::string& input) {
   io::Input in(input);
-  try {
-    return io::read_json(in.stream(), in.name());
-  } catch (const nlohmann::json::out_of_range& e) {
-    fail_data(fmt::format("a number is out of the range of a double: {}", e.what()), Where{in.name()});
-  }
+  return io::read_json(in.stream(), in.name());
 }
 
 std::string generator(const std::string& provenance) {

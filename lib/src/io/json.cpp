@@ -48,11 +48,14 @@ Document parse_json(std::string_view text, std::string name) {
     const auto cut = what.find("syntax error");
     if (cut != std::string::npos) what = what.substr(cut);
     fail_data(fmt::format("invalid JSON: {}", what), place_of(text, byte, name));
-  } catch (const Json::exception& e) {
-    // e.g. a number too large for a double (1e999): a data error, not a crash of the run
-    std::string what = e.what();
-    const auto cut = what.find("] ");
-    fail_data(fmt::format("invalid JSON: {}", cut == std::string::npos ? what : what.substr(cut + 2)), Where{name});
+  } catch (const Json::out_of_range& e) {
+    // a number too large for a double (1e999): name it and point at it
+    const std::string what = e.what();
+    const auto q = what.find('\'');
+    const std::string token = q == std::string::npos ? std::string() : what.substr(q + 1, what.rfind('\'') - q - 1);
+    const auto at = token.empty() ? std::string_view::npos : text.find(token);
+    Where where = at == std::string_view::npos ? Where{name} : place_of(text, at, name);
+    fail_data(fmt::format("a number is out of the range of a double: {}", token.empty() ? what : token), std::move(where));
   }
 }
 

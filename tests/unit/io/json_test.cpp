@@ -58,6 +58,6 @@ TEST_CASE("json: a number out of double range is a data error") {
     FAIL("no error");
   } catch (const Error& e) {
     CHECK(e.code() == Exit::data);
-    CHECK(e.diagnostic("prog").rfind("prog: big.json", 0) == 0);
+    CHECK(e.diagnostic("prog") == "prog: big.json:1:7: a number is out of the range of a double: 1e999");
   }
 }
