@@ -1,0 +1,198 @@
+#pragma once
+// The Airsat board application (thesis chapter 5): reads commands and sensors through the hal,
+// runs the state machine and, while RUNNING, the LQI law, the valve PWM and the wheel command.
+// The same code runs on the board and inside sim-run (software in the loop).
+#include <stdint.h>
+
+#include "rigfw/board_state.hpp"
+#include "rigfw/command_line.hpp"
+#include "rigfw/dead_reckoning.hpp"
+#include "rigfw/lqi.hpp"
+#include "rigfw/mahony.hpp"
+#include "rigfw/motor_command.hpp"
+#include "rigfw/rotation.hpp"
+#include "rigfw/valve_pwm.hpp"
+#include "righal/clock.hpp"
+#include "righal/imu.hpp"
+#include "righal/motor_driver.hpp"
+#include "righal/pose_source.hpp"
+#include "righal/serial.hpp"
+#include "righal/trajectory.hpp"
+#include "righal/valves.hpp"
+
+namespace airsat {
+
+//! Where an estimate comes from: the pose source, or the IMU (Mahony heading, integrated position).
+enum class Sensing : uint8_t { pose = 0, imu = 1 };
+
+template <class S>
+struct Config {
+  rigfw::BoardConfig board;
+  rigfw::LqiGains<S> gains;
+  rigfw::ValveConfig<S> valves;
+  rigfw::MotorConfig<S> motor;
+  rigfw::MahonyConfig<S> mahony;
+  S control_period_s = S(0.01); //!< the tick period (100 Hz by default)
+  Sensing attitude = Sensing::pose;
+  Sensing position = Sensing::pose;
+};
+
+//! The hal the app runs on.
+template <class S>
+struct Io {
+  righal::Clock& clock;
+  righal::Serial& serial;
+  righal::Valves<S>& valves;
+  righal::MotorDriver<S>& motor;
+  righal::Imu<S>& imu;
+  righal::PoseSource<S>& pose;
+  righal::Trajectory<S>& trajectory;
+};
+
+//! What the app decided in its last tick (for logs and tests).
+template <class S>
+struct Telemetry {
+  rigfw::BoardState state = rigfw::BoardState::idle;
+  S t_run_s = S(0);         //!< time into the trajectory
+  S x_est[6] = {};          //!< estimated x, y, theta, vx, vy, omega
+  S x_ref[6] = {};          //!< reference at t_run_s
+  S u_world[3] = {};        //!< LQI output: Fx, Fy (world), tau
+  rigfw::Vec2<S> f_body;    //!< force command in the body frame
+  S duty[rigfw::valve_count] = {};
+  rigfw::MotorOutput<S> motor;
+  S wheel_speed_cmd_rad_s = S(0);
+};
+
+template <class S>
+class App {
+ public:
+  explicit App(const Config<S>& config) : config_(config) {}
+
+  //! One control period.
+  void tick(Io<S>& io) {
+    const uint32_t now = io.clock.now_ms();
+    // serial commands, applied in the order they arrive
+    for (int c = io.serial.read(); c >= 0; c = io.serial.read())
+      if (line_.push(static_cast<char>(c))) apply(io, rigfw::parse_command(line_.line()), now);
+    apply(io, rigfw::BoardEvent::none, now);
+    estimate(io);
+
+    tel_.state = machine_.state;
+    if (machine_.state == rigfw::BoardState::running) {
+      S ref[6];
+      if (!io.trajectory.at(tel_.t_run_s, ref)) {
+        apply(io, rigfw::BoardEvent::trajectory_done, now);
+        tel_.state = machine_.state;
+      } else {
+        control(io, ref);
+        tel_.t_run_s += config_.control_period_s;
+        return;
+      }
+    }
+    actuators_off(io);
+  }
+
+  [[nodiscard]] const Telemetry<S>& telemetry() const { return tel_; }
+  [[nodiscard]] rigfw::BoardState state() const { return machine_.state; }
+
+ private:
+  // a state change: reset what a new run needs and say so on the serial line
+  void apply(Io<S>& io, rigfw::BoardEvent event, uint32_t now) {
+    const rigfw::BoardState before = machine_.state;
+    const rigfw::BoardState after = rigfw::board_step(config_.board, machine_, event, now);
+    if (after == before) return;
+    if (after == rigfw::BoardState::running) {
+      rigfw::lqi_reset(lqi_);
+      rigfw::motor_reset(motor_);
+      tel_.t_run_s = S(0);
+    }
+    if (after != rigfw::BoardState::running) actuators_off(io);
+    say(io, "state ");
+    say(io, rigfw::state_name(after));
+    say(io, "\n");
+  }
+
+  void say(Io<S>& io, const char* text) {
+    uint32_t n = 0;
+    while (text[n] != '\0') ++n;
+    io.serial.write(text, n);
+  }
+
+  // heading and position from the configured sources (thesis 5.1.2)
+  void estimate(Io<S>& io) {
+    const S dt = config_.control_period_s;
+    righal::ImuSample<S> imu;
+    const bool have_imu = io.imu.read(imu);
+    righal::PoseSample<S> pose;
+    const bool have_pose = io.pose.read(pose);
+    if (have_imu) {
+      rigfw::mahony_update(config_.mahony, mahony_, imu.gyro_rad_s, imu.accel_m_s2, dt);
+      yaw_ = rigfw::unwrap_near(rigfw::mahony_yaw(mahony_), yaw_);
+    }
+    if (config_.attitude == Sensing::imu) {
+      if (have_imu) {
+        tel_.x_est[2] = yaw_;
+        tel_.x_est[5] = imu.gyro_rad_s[2];
+      }
+    } else if (have_pose) {
+      tel_.x_est[2] = pose.state[2];
+      tel_.x_est[5] = pose.state[5];
+    }
+    if (config_.position == Sensing::imu) {
+      if (have_imu) {
+        using std::cos;
+        using std::sin;
+        rigfw::dead_reckoning_update(dr_, rigfw::Vec2<S>{imu.accel_m_s2[0], imu.accel_m_s2[1]}, cos(tel_.x_est[2]), sin(tel_.x_est[2]), dt);
+      }
+      tel_.x_est[0] = dr_.p_world.x;
+      tel_.x_est[1] = dr_.p_world.y;
+      tel_.x_est[3] = dr_.v_world.x;
+      tel_.x_est[4] = dr_.v_world.y;
+    } else if (have_pose) {
+      tel_.x_est[0] = pose.state[0];
+      tel_.x_est[1] = pose.state[1];
+      tel_.x_est[3] = pose.state[3];
+      tel_.x_est[4] = pose.state[4];
+    }
+  }
+
+  // the LQI law, the world force into the body by the measured heading, valves and wheel
+  void control(Io<S>& io, const S (&ref)[6]) {
+    using std::cos;
+    using std::sin;
+    const S dt = config_.control_period_s;
+    for (int i = 0; i < 6; ++i) tel_.x_ref[i] = ref[i];
+    rigfw::lqi_step(config_.gains, lqi_, tel_.x_est, ref, dt, tel_.u_world);
+    const S th = tel_.x_est[2];
+    tel_.f_body = rigfw::world_to_body(rigfw::Vec2<S>{tel_.u_world[0], tel_.u_world[1]}, cos(th), sin(th));
+    rigfw::valve_duties(config_.valves, tel_.f_body, tel_.duty);
+    for (uint8_t v = 0; v < rigfw::valve_count; ++v) io.valves.set_duty(v, tel_.duty[v]);
+    tel_.motor = rigfw::motor_step(config_.motor, motor_, tel_.u_world[2], tel_.x_est[5] - ref[5], dt);
+    tel_.wheel_speed_cmd_rad_s = motor_.speed_cmd_rad_s;
+    io.motor.set(tel_.motor.enable, tel_.motor.reverse, tel_.motor.duty);
+  }
+
+  // thesis 5.2: outside RUNNING every actuator is off
+  void actuators_off(Io<S>& io) {
+    for (uint8_t v = 0; v < rigfw::valve_count; ++v) {
+      io.valves.set_duty(v, S(0));
+      tel_.duty[v] = S(0);
+    }
+    io.motor.set(false, false, S(0));
+    tel_.motor = rigfw::MotorOutput<S>{};
+    tel_.u_world[0] = tel_.u_world[1] = tel_.u_world[2] = S(0);
+    tel_.f_body = {};
+  }
+
+  Config<S> config_;
+  rigfw::BoardMachine machine_;
+  rigfw::LineBuffer<32> line_;
+  rigfw::LqiState<S> lqi_;
+  rigfw::MotorState<S> motor_;
+  rigfw::MahonyState<S> mahony_;
+  rigfw::DeadReckoning<S> dr_;
+  S yaw_ = S(0);
+  Telemetry<S> tel_;
+};
+
+} // namespace airsat
