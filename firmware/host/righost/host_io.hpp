@@ -1,0 +1,92 @@
+#pragma once
+// The host implementation of righal: every input is a field the host (sim-run, a test) sets
+// before a tick, and every output a field it reads after. Host only (uses the standard library).
+#include <cstdint>
+#include <deque>
+#include <string>
+
+#include "righal/clock.hpp"
+#include "righal/imu.hpp"
+#include "righal/motor_driver.hpp"
+#include "righal/pose_source.hpp"
+#include "righal/serial.hpp"
+#include "righal/trajectory.hpp"
+#include "righal/valves.hpp"
+
+namespace righost {
+
+struct Clock final : righal::Clock {
+  std::uint32_t now = 0;
+  std::uint32_t now_ms() override { return now; }
+};
+
+//! Bytes queued by the host come in; what the board writes collects in `sent`.
+struct Serial final : righal::Serial {
+  std::deque<char> incoming;
+  std::string sent;
+  void send_line(const std::string& line) {
+    for (char c : line) incoming.push_back(c);
+    incoming.push_back('\n');
+  }
+  int read() override {
+    if (incoming.empty()) return -1;
+    const char c = incoming.front();
+    incoming.pop_front();
+    return static_cast<unsigned char>(c);
+  }
+  void write(const char* data, std::size_t size) override { sent.append(data, size); }
+};
+
+template <class S>
+struct Valves final : righal::Valves<S> {
+  S duty[4] = {};
+  void set_duty(std::uint8_t channel, S d) override { duty[channel & 3u] = d; }
+};
+
+template <class S>
+struct MotorDriver final : righal::MotorDriver<S> {
+  bool enable = false;
+  bool reverse = false;
+  S duty = S(0);
+  void set(bool e, bool r, S d) override {
+    enable = e;
+    reverse = r;
+    duty = d;
+  }
+};
+
+template <class S>
+struct Imu final : righal::Imu<S> {
+  righal::ImuSample<S> sample;
+  bool available = true;
+  bool read(righal::ImuSample<S>& s) override {
+    s = sample;
+    return available;
+  }
+};
+
+template <class S>
+struct PoseSource final : righal::PoseSource<S> {
+  righal::PoseSample<S> sample;
+  bool available = true;
+  bool read(righal::PoseSample<S>& s) override {
+    s = sample;
+    return available;
+  }
+};
+
+//! The stored trajectory, answered by a host-side source (in sim-run: the streamed reference CSV).
+template <class S>
+struct Trajectory final : righal::Trajectory<S> {
+  struct Source {
+    virtual bool at(S t_s, S (&state)[6]) = 0;
+    virtual ~Source() = default;
+  };
+  Source* source = nullptr;
+  bool at(S t_s, S (&state)[6]) override {
+    if (source == nullptr) return false;
+    return source->at(t_s, state);
+  }
+};
+
+} // namespace righost
