@@ -1,0 +1,89 @@
+#pragma once
+// The Airsat plant's continuous dynamics (thesis 4.2): planar rigid body, four valve-fed thruster
+// pairs, the gas tank behind two regulators, and the reaction wheel on a DC motor (eq. 4.2.2)
+// behind its speed-controlled driver. step(const Model&, State&, ...) style: the model is read-only.
+#include <array>
+
+#include "rig/sim/airsat_model.hpp"
+#include "rig/sim/nozzle.hpp"
+
+namespace rig::sim {
+
+//! Everything that changes continuously.
+struct AirsatState {
+  double x = 0, y = 0, theta = 0;    //!< pose, world frame (m, rad)
+  double vx = 0, vy = 0, omega = 0;  //!< twist, world frame (m/s, rad/s)
+  double wheel_rad_s = 0;            //!< wheel speed relative to the body
+  double current_A = 0;              //!< motor current
+  double gas_kg = 0;                 //!< air left in the tank
+  static constexpr int size = 9;
+};
+
+//! Per-valve imperfections (scenario): thrust scale 1 + asymmetry, direction turned by misalignment.
+struct ThrusterErrors {
+  std::array<double, 4> asymmetry{};        //!< relative thrust error of each valve's pair
+  std::array<double, 4> misalignment_rad{}; //!< direction error of each valve's pair
+};
+
+//! The surface: viscous drag and a tilt; slope (dh/dx, dh/dy) = slope + slope_gradient * p.
+struct Surface {
+  double drag_N_per_m_s = 0, drag_Nm_per_rad_s = 0;
+  std::array<double, 2> slope{};
+  std::array<std::array<double, 2>, 2> slope_gradient_per_m{};
+};
+
+//! The driver's output stage for a segment: off (ENABLE low) or regulating toward `set_rad_s`.
+struct DriverInput {
+  bool enabled = false;
+  double set_rad_s = 0; //!< signed set speed, relative to the body
+};
+
+//! Inputs held constant over one integration segment.
+struct AirsatInput {
+  std::array<bool, 4> valve_open{}; //!< +x, -x, +y, -y
+  DriverInput driver;
+  double fx_ext_N = 0, fy_ext_N = 0, torque_ext_Nm = 0; //!< disturbances, world frame
+};
+
+//! Quantities derived from the state and input (for logs and sensors).
+struct AirsatOutputs {
+  double tank_Pa = 0, supply_Pa = 0;
+  double motor_V = 0, motor_torque_Nm = 0;
+  bool motor_voltage_limited = false;
+  double fx_world_N = 0, fy_world_N = 0; //!< total force on the body
+  double gas_flow_kg_s = 0;
+};
+
+//! The plant: model, surface and thruster errors are fixed for a run.
+class AirsatPlant {
+ public:
+  AirsatPlant(const AirsatModel& model, const Surface& surface, const ThrusterErrors& errors);
+
+  //! Time derivative of the state; `out`, if given, receives the derived quantities.
+  void derivative(const AirsatState& s, const AirsatInput& u, AirsatState& ds, AirsatOutputs* out = nullptr) const;
+  //! Advances the state by `h_s` with classical RK4, in substeps no longer than the motor's
+  //! electrical time constant L/R (the stiff part).
+  void advance(AirsatState& s, const AirsatInput& u, double h_s) const;
+  //! The armature voltage the driver applies at this state.
+  [[nodiscard]] double driver_voltage(const AirsatState& s, const DriverInput& d, bool* limited = nullptr) const;
+  //! Full tank at the model's pressure.
+  [[nodiscard]] double full_tank_kg() const;
+  //! Thrust of one nozzle at the regulator's nominal pressure (the board's constant).
+  [[nodiscard]] double nominal_nozzle_thrust_N() const;
+  //! Angular momentum of body plus wheel about the vertical axis (kg m^2/s).
+  [[nodiscard]] double angular_momentum(const AirsatState& s) const;
+  [[nodiscard]] const AirsatModel& model() const { return m_; }
+
+ private:
+  const NozzleFlow& flow_at(double p_Pa) const;
+  AirsatModel m_;
+  Surface surface_;
+  ThrusterErrors errors_;
+  NozzleGas gas_;
+  double max_substep_s_;
+  std::array<double, 4> dir_x_{}, dir_y_{}, scale_{};
+  mutable double cached_p_ = -1;
+  mutable NozzleFlow cached_flow_;
+};
+
+} // namespace rig::sim

@@ -1,0 +1,53 @@
+#pragma once
+// sim-run airsat: the plant integrated with fixed-step RK4, valve PWM edges integrated where they
+// fall, and the board's own code (firmware/airsat) ticking at its control rate in the loop.
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "rig/io/csv.hpp"
+#include "rig/sim/airsat_model.hpp"
+#include "rig/sim/scenario.hpp"
+#include "rigfw/lqi.hpp"
+
+namespace rig::sim {
+
+struct RunOptions {
+  double dt_s = 1e-3;            //!< physics step; must divide the control period
+  std::uint64_t seed = 1;        //!< sensor noise and random forces
+  int precision = 0;             //!< CSV significant digits (0: shortest round trip)
+  int log_every = 1;             //!< a log row every this many control ticks
+  double settle_position_m = 0.005;
+  double settle_heading_rad = 0.017453292519943295;
+  std::optional<bool> cutoff;    //!< overrides the scenario's board.cutoff
+};
+
+//! What a run did (written by --summary as "rig.sim-summary/1").
+struct RunSummary {
+  std::string scenario;
+  double duration_s = 0, running_s = 0;
+  double max_position_error_m = 0, mean_position_error_m = 0;
+  double max_heading_error_rad = 0, mean_heading_error_rad = 0;
+  double settle_time_s = 0;      //!< time into the run after which both errors stay in their bands
+  double gas_used_kg = 0, gas_left_kg = 0, time_left_s = 0;
+  double motor_energy_J = 0;     //!< electrical energy drawn by the motor
+  double max_motor_voltage_V = 0, max_motor_current_A = 0, max_motor_torque_Nm = 0, max_wheel_speed_rad_s = 0;
+  std::uint64_t running_ticks = 0;
+  std::uint64_t valve_saturated_ticks = 0;   //!< a valve commanded at 100 %
+  std::uint64_t valve_below_min_ticks = 0;   //!< a valve commanded below its minimum opening
+  std::uint64_t motor_duty_capped_ticks = 0; //!< wheel command at the 50 % duty cap
+  std::uint64_t motor_voltage_limited_steps = 0; //!< physics steps with the driver at its supply voltage
+  std::uint64_t motor_cutoff_ticks = 0;      //!< RUNNING ticks with the motor disabled by the cut-off
+  std::string final_state;
+};
+
+//! Runs the Airsat simulation on a reference stream; writes the log to `out` (held until the
+//! run has succeeded) and returns the summary.
+RunSummary run_airsat(const AirsatModel& model, const rigfw::LqiGains<double>& gains, const Scenario& scenario,
+                      const RunOptions& options, io::CsvReader& reference, std::ostream& out, const std::string& provenance);
+
+//! Writes a summary as JSON.
+void write_summary(std::ostream& out, const RunSummary& s);
+
+} // namespace rig::sim

@@ -1,0 +1,16 @@
+#pragma once
+// LQI gains from lqi-gains ("rig.gains/1") for the Airsat board.
+#include <string>
+
+#include "rig/io/json.hpp"
+#include "rigfw/lqi.hpp"
+
+namespace rig::sim {
+
+//! Checks the document's shape (states, inputs, integrated outputs, K_state 3x6, K_integral 3x3)
+//! and that a discrete design's dt matches the board's control period.
+rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_period_s);
+//! Loads and checks a gains file; a missing file exits 66.
+rigfw::LqiGains<double> load_gains(const std::string& path, double control_period_s);
+
+} // namespace rig::sim

@@ -1,0 +1,157 @@
+#include "rig/sim/airsat_plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace rig::sim {
+
+namespace {
+
+using Vec = std::array<double, AirsatState::size>;
+
+Vec pack(const AirsatState& s) { return {s.x, s.y, s.theta, s.vx, s.vy, s.omega, s.wheel_rad_s, s.current_A, s.gas_kg}; }
+AirsatState unpack(const Vec& v) { return {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]}; }
+
+} // namespace
+
+AirsatPlant::AirsatPlant(const AirsatModel& model, const Surface& surface, const ThrusterErrors& errors)
+    : m_(model), surface_(surface), errors_(errors) {
+  gas_ = NozzleGas{std::numbers::pi / 4 * m_.throat_diameter_m * m_.throat_diameter_m, m_.gas_temperature_K, m_.gamma,
+                   m_.gas_constant, m_.ambient_pressure_Pa};
+  // the motor's electrical time constant bounds the RK4 substep (stiffness)
+  max_substep_s_ = m_.inductance_H / m_.resistance_ohm;
+  // body directions of the four valves' thrust: +x, -x, +y, -y, each turned by its misalignment
+  const double base[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (std::size_t j = 0; j < 4; ++j) {
+    const double ca = std::cos(errors_.misalignment_rad[j]), sa = std::sin(errors_.misalignment_rad[j]);
+    dir_x_[j] = base[j][0] * ca - base[j][1] * sa;
+    dir_y_[j] = base[j][0] * sa + base[j][1] * ca;
+    scale_[j] = m_.nozzles_per_valve * (1.0 + errors_.asymmetry[j]);
+  }
+}
+
+const NozzleFlow& AirsatPlant::flow_at(double p) const {
+  if (p != cached_p_) {
+    cached_p_ = p;
+    cached_flow_ = nozzle_flow(gas_, p);
+  }
+  return cached_flow_;
+}
+
+double AirsatPlant::full_tank_kg() const {
+  return m_.tank_pressure_Pa * m_.tank_volume_m3 / (m_.gas_constant * m_.gas_temperature_K);
+}
+
+double AirsatPlant::nominal_nozzle_thrust_N() const { return nozzle_flow(gas_, m_.thruster_regulator_Pa).thrust_N; }
+
+double AirsatPlant::angular_momentum(const AirsatState& s) const {
+  // the wheel's absolute rate is the body's plus its own
+  return m_.inertia_kgm2 * s.omega + m_.wheel_inertia_kgm2() * (s.omega + s.wheel_rad_s);
+}
+
+double AirsatPlant::driver_voltage(const AirsatState& s, const DriverInput& d, bool* limited) const {
+  if (limited != nullptr) *limited = false;
+  if (!d.enabled) return 0.0;
+  // speed loop: feed-forward of the back-EMF at the set speed plus a proportional correction
+  double v = m_.ke_V_per_rad_s * d.set_rad_s + m_.driver_speed_gain_V_per_rad_s * (d.set_rad_s - s.wheel_rad_s);
+  // current limit: the voltage whose steady current is at the limit
+  const double emf = m_.ke_V_per_rad_s * s.wheel_rad_s;
+  const double i_lim = m_.driver_current_limit_A * m_.resistance_ohm;
+  v = std::clamp(v, emf - i_lim, emf + i_lim);
+  const double vs = m_.supply_V;
+  if (v > vs || v < -vs) {
+    if (limited != nullptr) *limited = true;
+    v = std::clamp(v, -vs, vs);
+  }
+  return v;
+}
+
+void AirsatPlant::derivative(const AirsatState& s, const AirsatInput& u, AirsatState& ds, AirsatOutputs* out) const {
+  // tank (isothermal) and the thrusters' regulator: it passes the tank pressure once below its set point
+  const double tank = s.gas_kg * m_.gas_constant * m_.gas_temperature_K / m_.tank_volume_m3;
+  const double supply = std::min(m_.thruster_regulator_Pa, tank);
+  const NozzleFlow& nozzle = flow_at(supply);
+  // thrust of the open valves in the body frame, then into the world (4.2.3, Figure 4.9)
+  double fbx = 0, fby = 0, flow = 0;
+  for (std::size_t j = 0; j < 4; ++j) {
+    if (!u.valve_open[j]) continue;
+    fbx += scale_[j] * nozzle.thrust_N * dir_x_[j];
+    fby += scale_[j] * nozzle.thrust_N * dir_y_[j];
+    flow += scale_[j] * nozzle.mass_flow_kg_s;
+  }
+  const double c = std::cos(s.theta), sn = std::sin(s.theta);
+  double fx = c * fbx - sn * fby + u.fx_ext_N - surface_.drag_N_per_m_s * s.vx;
+  double fy = sn * fbx + c * fby + u.fy_ext_N - surface_.drag_N_per_m_s * s.vy;
+  // a tilted surface pushes down its slope: F = -m g grad h
+  const auto& G = surface_.slope_gradient_per_m;
+  const double sx = surface_.slope[0] + G[0][0] * s.x + G[0][1] * s.y;
+  const double sy = surface_.slope[1] + G[1][0] * s.x + G[1][1] * s.y;
+  fx -= m_.mass_kg * m_.gravity_m_s2 * sx;
+  fy -= m_.mass_kg * m_.gravity_m_s2 * sy;
+  // the bearings use gas while the tank can feed their regulator
+  if (tank > m_.ambient_pressure_Pa) flow += m_.bearing_flow_kg_s * std::min(1.0, (tank - m_.ambient_pressure_Pa) / std::max(1.0, m_.bearing_regulator_Pa - m_.ambient_pressure_Pa));
+  if (s.gas_kg <= 0) flow = 0;
+
+  // motor (eq. 4.2.2): V = R i + L di/dt + ke w, C_m = kc i, (I_r + I_m) dw_abs/dt = C_m - Gamma w
+  bool limited = false;
+  const double v = driver_voltage(s, u.driver, &limited);
+  const double di = u.driver.enabled ? (v - m_.resistance_ohm * s.current_A - m_.ke_V_per_rad_s * s.wheel_rad_s) / m_.inductance_H
+                                     : 0.0;
+  const double torque_motor = m_.kc_Nm_per_A * s.current_A;
+  const double torque_wheel = torque_motor - m_.friction_Nm_per_rad_s * s.wheel_rad_s;
+  // the body feels the reaction: I_b dw/dt = -C_w + disturbances
+  const double domega = (-torque_wheel + u.torque_ext_Nm - surface_.drag_Nm_per_rad_s * s.omega) / m_.inertia_kgm2;
+  const double dwheel_abs = torque_wheel / m_.wheel_inertia_kgm2();
+
+  ds.x = s.vx;
+  ds.y = s.vy;
+  ds.theta = s.omega;
+  ds.vx = fx / m_.mass_kg;
+  ds.vy = fy / m_.mass_kg;
+  ds.omega = domega;
+  ds.wheel_rad_s = dwheel_abs - domega;
+  ds.current_A = di;
+  ds.gas_kg = -flow;
+  if (out != nullptr) {
+    out->tank_Pa = tank;
+    out->supply_Pa = supply;
+    out->motor_V = v;
+    out->motor_voltage_limited = limited;
+    out->motor_torque_Nm = torque_motor;
+    out->fx_world_N = fx;
+    out->fy_world_N = fy;
+    out->gas_flow_kg_s = flow;
+  }
+}
+
+void AirsatPlant::advance(AirsatState& s, const AirsatInput& u, double h) const {
+  if (!(h > 0)) return;
+  // a disabled driver conducts no current (its bridge is open)
+  if (!u.driver.enabled) s.current_A = 0;
+  const int n = std::max(1, static_cast<int>(std::ceil(h / max_substep_s_ - 1e-9)));
+  const double dt = h / n;
+  AirsatState k1, k2, k3, k4;
+  for (int i = 0; i < n; ++i) {
+    // classical RK4
+    const Vec y = pack(s);
+    derivative(s, u, k1);
+    const Vec d1 = pack(k1);
+    Vec t;
+    for (std::size_t j = 0; j < y.size(); ++j) t[j] = y[j] + 0.5 * dt * d1[j];
+    derivative(unpack(t), u, k2);
+    const Vec d2 = pack(k2);
+    for (std::size_t j = 0; j < y.size(); ++j) t[j] = y[j] + 0.5 * dt * d2[j];
+    derivative(unpack(t), u, k3);
+    const Vec d3 = pack(k3);
+    for (std::size_t j = 0; j < y.size(); ++j) t[j] = y[j] + dt * d3[j];
+    derivative(unpack(t), u, k4);
+    const Vec d4 = pack(k4);
+    Vec r;
+    for (std::size_t j = 0; j < y.size(); ++j) r[j] = y[j] + dt / 6.0 * (d1[j] + 2 * d2[j] + 2 * d3[j] + d4[j]);
+    s = unpack(r);
+    if (s.gas_kg < 0) s.gas_kg = 0;
+  }
+}
+
+} // namespace rig::sim

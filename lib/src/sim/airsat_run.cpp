@@ -1,0 +1,323 @@
+// The simulation loop: board ticks at the control rate over RK4 physics steps, each step split at
+// the valves' PWM edges and the disturbances' start and end so nothing is integrated across a jump.
+#include "rig/sim/airsat_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "airsat/airsat_app.hpp"
+#include "righost/host_io.hpp"
+#include "rig/sim/airsat_plant.hpp"
+#include "rig/sim/reference.hpp"
+#include "rig/sim/sensors.hpp"
+#include "rig/sim/valve.hpp"
+
+namespace rig::sim {
+
+namespace {
+
+constexpr double eps_s = 1e-12;
+
+// the board's stored trajectory is the streamed reference
+struct StreamSource final : righost::Trajectory<double>::Source {
+  ReferenceStream* ref = nullptr;
+  bool at(double t, double (&s)[6]) override { return ref->at(t, s); }
+};
+
+airsat::Config<double> board_config(const AirsatModel& m, const AirsatPlant& plant, const rigfw::LqiGains<double>& gains,
+                                    const Scenario& sc, bool cutoff) {
+  airsat::Config<double> c;
+  c.board.countdown_ms = static_cast<uint32_t>(std::llround(m.countdown_s * 1000));
+  c.gains = gains;
+  c.valves.nozzle_thrust_N = plant.nominal_nozzle_thrust_N();
+  c.valves.nozzles_per_valve = m.nozzles_per_valve;
+  c.motor.wheel_inertia_kgm2 = m.wheel_inertia_kgm2();
+  c.motor.accel_max_rad_s2 = m.wheel_accel_max_rad_s2;
+  c.motor.speed_full_scale_rad_s = m.driver_speed_full_scale_rad_s;
+  c.motor.duty_max = m.motor_duty_max;
+  c.motor.cutoff = cutoff;
+  c.motor.cutoff_torque_Nm = m.cutoff_torque_Nm;
+  c.motor.cutoff_omega_error_rad_s = m.cutoff_omega_error_rad_s;
+  c.mahony = {m.mahony_kp, m.mahony_ki};
+  c.control_period_s = m.control_period_s;
+  c.attitude = sc.attitude == AttitudeSensing::imu ? airsat::Sensing::imu : airsat::Sensing::pose;
+  c.position = sc.position == PositionSensing::imu ? airsat::Sensing::imu : airsat::Sensing::pose;
+  return c;
+}
+
+// the DEC 50/5: set value from the PWM duty; below its minimum command it runs at minimum speed (7.2.1)
+DriverInput driver_input(const AirsatModel& m, const righost::MotorDriver<double>& pins) {
+  DriverInput d;
+  d.enabled = pins.enable;
+  if (!d.enabled) return d;
+  const double v_in = pins.duty * m.driver_input_full_scale_V;
+  const double speed = v_in < m.driver_min_command_V ? m.driver_min_speed_rad_s : pins.duty * m.driver_speed_full_scale_rad_s;
+  d.set_rad_s = pins.reverse ? -speed : speed;
+  return d;
+}
+
+const std::vector<std::string>& log_columns() {
+  static const std::vector<std::string> c = {
+      "t", "state", "t_ref", "x", "y", "theta", "vx", "vy", "omega", "x_ref", "y_ref", "theta_ref", "vx_ref", "vy_ref",
+      "omega_ref", "e_x", "e_y", "e_theta", "e_pos", "x_est", "y_est", "theta_est", "omega_est", "Fx", "Fy", "tau",
+      "Fx_body", "Fy_body", "duty_px", "duty_mx", "duty_py", "duty_my", "wheel_speed", "wheel_speed_cmd", "motor_enable",
+      "motor_voltage", "motor_current", "motor_torque", "tank_pressure", "supply_pressure", "gas_used"};
+  return c;
+}
+
+bool finite(const AirsatState& s) {
+  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.theta) && std::isfinite(s.vx) && std::isfinite(s.vy) &&
+         std::isfinite(s.omega) && std::isfinite(s.wheel_rad_s) && std::isfinite(s.current_A) && std::isfinite(s.gas_kg);
+}
+
+} // namespace
+
+RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains, const Scenario& sc, const RunOptions& opt,
+                      io::CsvReader& reader, std::ostream& out, const std::string& provenance) {
+  // the board ticks on physics step boundaries
+  const double period = m.control_period_s;
+  const auto steps_per_tick = static_cast<std::int64_t>(std::llround(period / opt.dt_s));
+  if (!(opt.dt_s > 0) || steps_per_tick < 1 || std::abs(static_cast<double>(steps_per_tick) * opt.dt_s - period) > 1e-9 * period)
+    fail_usage(fmt::format("--dt {} s must divide the board's control period {} s", opt.dt_s, period));
+  const double dt = period / static_cast<double>(steps_per_tick);
+  ReferenceStream ref(reader);
+
+  const AirsatPlant plant(m, sc.surface, sc.thrusters);
+  AirsatState s = sc.initial;
+  s.gas_kg = plant.full_tank_kg();
+  const bool cutoff = opt.cutoff.value_or(sc.cutoff);
+  const airsat::Config<double> cfg = board_config(m, plant, gains, sc, cutoff);
+  airsat::App<double> app(cfg);
+
+  // the host hal the board runs on
+  righost::Clock clock;
+  righost::Serial serial;
+  righost::Valves<double> valves_pins;
+  righost::MotorDriver<double> motor_pins;
+  righost::Imu<double> imu_pins;
+  righost::PoseSource<double> pose_pins;
+  righost::Trajectory<double> trajectory;
+  StreamSource source;
+  source.ref = &ref;
+  trajectory.source = &source;
+  airsat::Io<double> io{clock, serial, valves_pins, motor_pins, imu_pins, pose_pins, trajectory};
+  ImuModel imu(m, period, sc.gyro_bias_rad_s, sc.accel_bias_m_s2, opt.seed);
+  TrackerModel tracker(m, period, opt.seed + 1);
+  std::mt19937_64 disturbance_rng(opt.seed + 2);
+  std::normal_distribution<double> normal(0.0, 1.0);
+
+  // timed commands: the start line, then the scenario's own
+  struct Command {
+    double t;
+    std::string line;
+  };
+  std::vector<Command> commands;
+  if (sc.actuation) commands.push_back({sc.start_s, "start"});
+  for (const auto& e : sc.events)
+    if (e.kind == ScenarioEvent::Kind::command) commands.push_back({e.t_s, e.line});
+  std::stable_sort(commands.begin(), commands.end(), [](const Command& a, const Command& b) { return a.t < b.t; });
+  std::size_t next_command = 0;
+
+  const ValveParams vp{m.pwm_period_s, m.valve_min_duty, m.valve_max_duty, m.valve_filter_tau_s};
+  std::array<ValveState, 4> valves{};
+  double valve_cmd[4] = {};
+  std::int64_t pwm_k = 0;
+  double next_pwm_t = 0;
+  DriverInput driver;
+  double rand_f[3] = {};
+
+  // the disturbance force and torque (world frame) at time t
+  const auto disturbance = [&](double t, AirsatInput& u) {
+    for (const auto& e : sc.events) {
+      if (!(t >= e.t_s && t < e.t_s + e.duration_s)) continue;
+      if (e.kind == ScenarioEvent::Kind::force) {
+        u.fx_ext_N += e.fx_N;
+        u.fy_ext_N += e.fy_N;
+      } else if (e.kind == ScenarioEvent::Kind::torque) {
+        u.torque_ext_Nm += e.torque_Nm;
+      } else if (e.kind == ScenarioEvent::Kind::random_force) {
+        u.fx_ext_N += e.sigma_N * rand_f[0];
+        u.fy_ext_N += e.sigma_N * rand_f[1];
+        u.torque_ext_Nm += e.sigma_Nm * rand_f[2];
+      }
+    }
+  };
+
+  io::CsvWriter log(out, io::CsvWriter::Options{opt.precision, 32u << 20, false});
+  log.comments(reader.comments(), provenance);
+  log.header(log_columns());
+  std::vector<double> row(log_columns().size());
+
+  RunSummary sum;
+  sum.scenario = sc.name;
+  const double gas0 = s.gas_kg;
+  double sum_pos = 0, sum_head = 0, last_unsettled = 0;
+  const double ref_t0 = sc.start_s + m.countdown_s; // where RUNNING would begin
+  double end_t = HUGE_VAL;
+  double v_prev[2] = {s.vx, s.vy};
+
+  for (std::int64_t n = 0;; ++n) {
+    const double t = static_cast<double>(n) * dt;
+    if (n % steps_per_tick == 0) {
+      const std::int64_t tick = n / steps_per_tick;
+      // scenario events that take effect at ticks: valve faults, serial lines, random forces
+      for (const auto& e : sc.events)
+        if (e.kind == ScenarioEvent::Kind::valve_fault && e.t_s <= t + eps_s) valves[static_cast<std::size_t>(e.valve)].fault = e.fault;
+      while (next_command < commands.size() && commands[next_command].t <= t + eps_s) serial.send_line(commands[next_command++].line);
+      for (double& r : rand_f) r = normal(disturbance_rng);
+      // sensors
+      AirsatOutputs o;
+      AirsatState ds;
+      AirsatInput probe;
+      probe.driver = driver;
+      plant.derivative(s, probe, ds, &o);
+      const double ax = (s.vx - v_prev[0]) / period, ay = (s.vy - v_prev[1]) / period;
+      v_prev[0] = s.vx;
+      v_prev[1] = s.vy;
+      const ImuReading r = imu.sample(s, tick == 0 ? 0.0 : ax, tick == 0 ? 0.0 : ay);
+      for (int i = 0; i < 3; ++i) {
+        imu_pins.sample.gyro_rad_s[i] = r.gyro[i];
+        imu_pins.sample.accel_m_s2[i] = r.accel[i];
+      }
+      const double truth[6] = {s.x, s.y, s.theta, s.vx, s.vy, s.omega};
+      double tracked[6];
+      tracker.sample(s, tracked);
+      for (int i = 0; i < 6; ++i) {
+        const bool pos = i == 0 || i == 1 || i == 3 || i == 4;
+        const bool use_tracker = pos ? sc.position == PositionSensing::tracker : sc.attitude == AttitudeSensing::tracker;
+        pose_pins.sample.state[i] = use_tracker ? tracked[i] : truth[i];
+      }
+      // the board's tick
+      clock.now = static_cast<std::uint32_t>(std::llround(t * 1000.0));
+      app.tick(io);
+      const auto& tel = app.telemetry();
+      for (int j = 0; j < 4; ++j) valve_cmd[j] = valves_pins.duty[j];
+      driver = driver_input(m, motor_pins);
+      if (driver.enabled) {
+        probe.driver = driver;
+        plant.derivative(s, probe, ds, &o);
+      } else {
+        o.motor_V = 0;
+        o.motor_torque_Nm = 0;
+      }
+
+      // statistics over RUNNING ticks
+      const double ex = s.x - tel.x_ref[0], ey = s.y - tel.x_ref[1], eth = s.theta - tel.x_ref[2];
+      const double epos = std::hypot(ex, ey);
+      const bool running = tel.state == rigfw::BoardState::running;
+      if (running) {
+        ++sum.running_ticks;
+        sum_pos += epos;
+        sum_head += std::abs(eth);
+        sum.max_position_error_m = std::max(sum.max_position_error_m, epos);
+        sum.max_heading_error_rad = std::max(sum.max_heading_error_rad, std::abs(eth));
+        if (epos > opt.settle_position_m || std::abs(eth) > opt.settle_heading_rad) last_unsettled = tel.t_run_s;
+        for (int j = 0; j < 4; ++j) {
+          sum.valve_saturated_ticks += tel.duty[j] >= 1.0;
+          sum.valve_below_min_ticks += tel.duty[j] > 0 && tel.duty[j] < m.valve_min_duty;
+        }
+        sum.motor_duty_capped_ticks += tel.motor.enable && tel.motor.duty >= m.motor_duty_max;
+        sum.motor_cutoff_ticks += cutoff && !tel.motor.enable;
+      }
+      // the host follows the reference clock too, so the run ends with it even after a stop
+      if (end_t == HUGE_VAL && t >= ref_t0 - eps_s) {
+        double scratch[6];
+        if (!ref.at(t - ref_t0, scratch)) end_t = t + sc.hold_s;
+      }
+
+      if (tick % opt.log_every == 0 || t >= end_t - eps_s) {
+        std::size_t k = 0;
+        const auto put = [&](double v) { row[k++] = v; };
+        put(t);
+        put(static_cast<double>(tel.state));
+        put(tel.t_run_s - (running ? period : 0.0));
+        for (double v : truth) put(v);
+        for (double v : tel.x_ref) put(v);
+        put(ex);
+        put(ey);
+        put(eth);
+        put(epos);
+        put(tel.x_est[0]);
+        put(tel.x_est[1]);
+        put(tel.x_est[2]);
+        put(tel.x_est[5]);
+        for (double v : tel.u_world) put(v);
+        put(tel.f_body.x);
+        put(tel.f_body.y);
+        for (double v : tel.duty) put(v);
+        put(s.wheel_rad_s);
+        put(tel.wheel_speed_cmd_rad_s);
+        put(tel.motor.enable ? 1.0 : 0.0);
+        put(o.motor_V);
+        put(s.current_A);
+        put(o.motor_torque_Nm);
+        put(o.tank_Pa);
+        put(o.supply_Pa);
+        put(gas0 - s.gas_kg);
+        log.row(row);
+      }
+      if (t >= end_t - eps_s) break;
+    }
+
+    // one physics step, split where a valve closes, a PWM period starts or a disturbance changes
+    const double t1 = static_cast<double>(n + 1) * dt;
+    double tc = t;
+    while (tc < t1 - eps_s) {
+      if (tc >= next_pwm_t - eps_s) {
+        for (std::size_t j = 0; j < 4; ++j) valve_period_start(vp, valves[j], valve_cmd[j], next_pwm_t);
+        next_pwm_t = static_cast<double>(++pwm_k) * m.pwm_period_s;
+      }
+      double te = std::min(t1, next_pwm_t);
+      for (const auto& v : valves) {
+        const double ct = valve_close_time(vp, v);
+        if (ct > tc + eps_s && ct < te) te = ct;
+      }
+      for (const auto& e : sc.events) {
+        if (e.kind == ScenarioEvent::Kind::valve_fault || e.kind == ScenarioEvent::Kind::command) continue;
+        for (double b : {e.t_s, e.t_s + e.duration_s})
+          if (b > tc + eps_s && b < te) te = b;
+      }
+      AirsatInput u;
+      const double mid = 0.5 * (tc + te);
+      for (std::size_t j = 0; j < 4; ++j) u.valve_open[j] = valve_open_at(vp, valves[j], mid);
+      u.driver = driver;
+      disturbance(mid, u);
+      // motor energy drawn over the segment (left point)
+      bool limited = false;
+      const double v = plant.driver_voltage(s, driver, &limited);
+      sum.motor_energy_J += std::max(0.0, v * s.current_A) * (te - tc);
+      plant.advance(s, u, te - tc);
+      tc = te;
+    }
+    if (!finite(s)) fail_operation(fmt::format("the simulation diverged at t = {} s", t1));
+    // extremes at every physics step
+    bool limited = false;
+    const double v = plant.driver_voltage(s, driver, &limited);
+    sum.motor_voltage_limited_steps += limited;
+    sum.max_motor_voltage_V = std::max(sum.max_motor_voltage_V, std::abs(v));
+    sum.max_motor_current_A = std::max(sum.max_motor_current_A, std::abs(s.current_A));
+    sum.max_motor_torque_Nm = std::max(sum.max_motor_torque_Nm, std::abs(m.kc_Nm_per_A * s.current_A));
+    sum.max_wheel_speed_rad_s = std::max(sum.max_wheel_speed_rad_s, std::abs(s.wheel_rad_s));
+  }
+  log.finish();
+
+  sum.duration_s = end_t;
+  sum.running_s = static_cast<double>(sum.running_ticks) * period;
+  if (sum.running_ticks > 0) {
+    sum.mean_position_error_m = sum_pos / static_cast<double>(sum.running_ticks);
+    sum.mean_heading_error_rad = sum_head / static_cast<double>(sum.running_ticks);
+  }
+  sum.settle_time_s = last_unsettled;
+  sum.gas_used_kg = gas0 - s.gas_kg;
+  sum.gas_left_kg = s.gas_kg;
+  const double rate = sum.duration_s > 0 ? sum.gas_used_kg / sum.duration_s : 0;
+  sum.time_left_s = rate > 0 ? sum.gas_left_kg / rate : HUGE_VAL;
+  sum.final_state = rigfw::state_name(app.state());
+  return sum;
+}
+
+} // namespace rig::sim
