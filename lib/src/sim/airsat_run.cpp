@@ -50,12 +50,12 @@ airsat::Config<double> board_config(const AirsatModel& m, const AirsatPlant& pla
 }
 
 // the DEC 50/5: set value from the PWM duty; below its minimum command it runs at minimum speed (7.2.1)
-DriverInput driver_input(const AirsatModel& m, const righost::MotorDriver<double>& pins) {
+DriverInput driver_input(const AirsatModel& m, const righost::MotorDriver<double>& pins, bool min_speed) {
   DriverInput d;
   d.enabled = pins.enable;
   if (!d.enabled) return d;
   const double v_in = pins.duty * m.driver_input_full_scale_V;
-  const double speed = v_in < m.driver_min_command_V ? m.driver_min_speed_rad_s : pins.duty * m.driver_speed_full_scale_rad_s;
+  const double speed = min_speed && v_in < m.driver_min_command_V ? m.driver_min_speed_rad_s : pins.duty * m.driver_speed_full_scale_rad_s;
   d.set_rad_s = pins.reverse ? -speed : speed;
   return d;
 }
@@ -196,7 +196,7 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
       app.tick(io);
       const auto& tel = app.telemetry();
       for (int j = 0; j < 4; ++j) valve_cmd[j] = valves_pins.duty[j];
-      driver = driver_input(m, motor_pins);
+      driver = driver_input(m, motor_pins, sc.driver_min_speed);
       if (driver.enabled) {
         probe.driver = driver;
         plant.derivative(s, probe, ds, &o);

@@ -127,7 +127,7 @@ Scenario parse(const io::Document& doc) {
   io::require_schema(doc, "rig.scenario/1");
   const Parser p{doc};
   const Json& j = doc.json;
-  p.keys(j, "/", {"schema", "name", "note", "initial", "sensing", "board", "surface", "thrusters", "imu", "start_s", "hold_s", "events"});
+  p.keys(j, "/", {"schema", "name", "note", "initial", "sensing", "board", "surface", "thrusters", "imu", "driver", "start_s", "hold_s", "events"});
   Scenario s;
   s.name = p.str(j, "", "name", "unnamed");
   s.start_s = p.num(j, "", "start_s", 0);
@@ -152,6 +152,10 @@ Scenario parse(const io::Document& doc) {
     p.keys(*it, "/board", {"cutoff", "actuation"});
     s.cutoff = p.flag(*it, "/board", "cutoff", false);
     s.actuation = p.flag(*it, "/board", "actuation", true);
+  }
+  if (auto it = j.find("driver"); it != j.end()) {
+    p.keys(*it, "/driver", {"min_speed"});
+    s.driver_min_speed = p.flag(*it, "/driver", "min_speed", true);
   }
   if (auto it = j.find("surface"); it != j.end()) {
     p.keys(*it, "/surface", {"drag_N_per_m_s", "drag_Nm_per_rad_s", "slope", "slope_gradient_per_m", "note"});

@@ -33,6 +33,7 @@ struct Scenario {
   AttitudeSensing attitude = AttitudeSensing::ideal;
   bool cutoff = false;       //!< chapter 7's forced motor shutdown
   bool actuation = true;     //!< false: the board never starts (free body)
+  bool driver_min_speed = true; //!< the DEC 50/5's minimum-speed behaviour (chapter 7); false: an ideal driver as in the thesis's model
   double start_s = 0;        //!< when the "start" line is sent
   double hold_s = 0;         //!< simulated time after the reference ends
   double gyro_bias_rad_s = 0, accel_bias_m_s2 = 0; //!< added to the model's

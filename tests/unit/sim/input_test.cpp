@@ -1,0 +1,76 @@
+// Bad input: clear errors with DESIGN.md's exit codes.
+#include <doctest/doctest.h>
+
+#include <functional>
+#include <sstream>
+
+#include "run_helpers.hpp"
+
+using rig::Exit;
+
+namespace {
+
+Exit code_of(const std::function<void()>& f, std::string* message = nullptr) {
+  try {
+    f();
+  } catch (const rig::Error& e) {
+    if (message != nullptr) *message = e.diagnostic("sim-run");
+    return e.code();
+  }
+  return Exit::ok;
+}
+
+void run_ref(const std::string& csv) { rig::test::run_sim("thesis_gains.json", csv, rig::sim::Scenario{}); }
+
+} // namespace
+
+TEST_CASE("reference CSV: missing columns, non-increasing t, NaN") {
+  std::string msg;
+  CHECK(code_of([] { run_ref("t,x,y,theta,vx,vy\n0,0,0,0,0,0\n"); }, &msg) == Exit::data);
+  CHECK(msg.find("omega") != std::string::npos);
+  CHECK(code_of([] { run_ref("t,x,y,theta,vx,vy,omega\n0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n"); }, &msg) == Exit::data);
+  CHECK(msg.find("ref.csv:4") != std::string::npos);
+  CHECK(code_of([] { run_ref("t,x,y,theta,vx,vy,omega\n0,0,0,0,0,0,0\n0.1,nan,0,0,0,0,0\n"); }, &msg) == Exit::data);
+  CHECK(code_of([] { run_ref("t,x,y,theta,vx,vy,omega\n"); }, &msg) == Exit::data);
+}
+
+TEST_CASE("gains of the wrong shape, names or rate") {
+  const auto gains = [](const std::string& text) {
+    rig::sim::read_gains(rig::io::parse_json(text, "gains.json"), 0.01);
+  };
+  const std::string head = R"({"schema":"rig.gains/1","plant":"airsat","dt":null,"states":["x","y","theta","vx","vy","omega"],"inputs":["Fx","Fy","tau"],"integrated":["x","y","theta"],)";
+  const std::string ks = R"("K_state":[[1,0,0,1,0,0],[0,1,0,0,1,0],[0,0,1,0,0,1]],)";
+  std::string msg;
+  CHECK(code_of([&] { gains(head + ks + R"("K_integral":[[1,0,0],[0,1,0],[0,0,1]]})"); }) == Exit::ok);
+  CHECK(code_of([&] { gains(head + R"("K_state":[[1,0,0,1,0,0],[0,1,0,0,1,0]],"K_integral":[[1,0,0],[0,1,0],[0,0,1]]})"); }, &msg) == Exit::data);
+  CHECK(msg.find("K_state") != std::string::npos);
+  CHECK(code_of([&] { gains(head + ks + R"("K_integral":[[1,0],[0,1],[0,0]]})"); }, &msg) == Exit::data);
+  CHECK(code_of([&] { gains(R"({"schema":"rig.gains/1","states":["x","y"]})"); }, &msg) == Exit::data);
+  CHECK(msg.find("states") != std::string::npos);
+  std::string discrete = head + ks + R"("K_integral":[[1,0,0],[0,1,0],[0,0,1]]})";
+  discrete.replace(discrete.find("\"dt\":null"), 9, "\"dt\":0.1");
+  CHECK(code_of([&] { gains(discrete); }, &msg) == Exit::data);
+  CHECK(msg.find("0.01") != std::string::npos);
+  CHECK(code_of([] { rig::sim::load_gains("/nonexistent/gains.json", 0.01); }) == Exit::no_input);
+}
+
+TEST_CASE("scenario: unknown keys and bad values name their JSON path") {
+  std::string msg;
+  const auto sc = [](const std::string& text) { rig::sim::parse_scenario(text, "s.json"); };
+  CHECK(code_of([&] { sc(R"({"schema":"rig.scenario/1","evnts":[]})"); }, &msg) == Exit::data);
+  CHECK(msg.find("unknown key \"evnts\"") != std::string::npos);
+  CHECK(code_of([&] { sc(R"({"schema":"rig.scenario/1","events":[{"type":"torque","t":1,"torq":2}]})"); }, &msg) == Exit::data);
+  CHECK(msg.find("/events/0") != std::string::npos);
+  CHECK(code_of([&] { sc(R"({"schema":"rig.scenario/1","events":[{"type":"valve_fault","valve":"+z","mode":"stuck_open"}]})"); }, &msg) == Exit::data);
+  CHECK(code_of([&] { sc(R"({"schema":"rig.scenario/1","sensing":{"position":"gps"}})"); }, &msg) == Exit::data);
+  CHECK(code_of([&] { sc(R"({"schema":"rig.scenario/1","events":[{"type":"force","t":1,"f_world_N":[1]}]})"); }, &msg) == Exit::data);
+  CHECK(code_of([] { rig::sim::load_scenario("no-such-scenario"); }) == Exit::no_input);
+  for (const char* name : {"chapter7", "chapter7-cutoff", "rotation-ideal-driver", "imu-sensing"})
+    CHECK(code_of([&] { rig::sim::load_scenario(name); }) == Exit::ok);
+}
+
+TEST_CASE("a physics step that does not divide the control period is a usage error") {
+  rig::sim::RunOptions o;
+  o.dt_s = 3e-3;
+  CHECK(code_of([&] { rig::test::run_sim("thesis_gains.json", rig::test::hold_zero(1), rig::sim::Scenario{}, o); }) == Exit::usage);
+}
