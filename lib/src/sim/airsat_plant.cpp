@@ -80,9 +80,13 @@ void AirsatPlant::derivative(const AirsatState& s, const AirsatInput& u, AirsatS
     fby += scale_[j] * nozzle.thrust_N * dir_y_[j];
     flow += scale_[j] * nozzle.mass_flow_kg_s;
   }
-  const double c = std::cos(s.theta), sn = std::sin(s.theta);
-  double fx = c * fbx - sn * fby + u.fx_ext_N - surface_.drag_N_per_m_s * s.vx;
-  double fy = sn * fbx + c * fby + u.fy_ext_N - surface_.drag_N_per_m_s * s.vy;
+  double fx = u.fx_ext_N - surface_.drag_N_per_m_s * s.vx;
+  double fy = u.fy_ext_N - surface_.drag_N_per_m_s * s.vy;
+  if (fbx != 0 || fby != 0) { // the rotation only when a valve is open (most of the time none is)
+    const double c = std::cos(s.theta), sn = std::sin(s.theta);
+    fx += c * fbx - sn * fby;
+    fy += sn * fbx + c * fby;
+  }
   // a tilted surface pushes down its slope: F = -m g grad h
   const auto& G = surface_.slope_gradient_per_m;
   const double sx = surface_.slope[0] + G[0][0] * s.x + G[0][1] * s.y;
