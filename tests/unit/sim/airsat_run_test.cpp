@@ -26,7 +26,7 @@ double peak_abs(const rig::test::SimResult& r, const std::string& col, double t0
 } // namespace
 
 TEST_CASE("thesis sine case (4.2.5): position error under 5 mm, motor under 12 V and 2 x 55 mN m") {
-  const auto r = run_sim("thesis_gains.json", read_file(fixture("sine_ref.csv")), rig::sim::Scenario{});
+  const auto r = run_sim(rig::test::thesis_gains(), read_file(fixture("sine_ref.csv")), rig::sim::Scenario{});
   CHECK(r.summary.running_s == doctest::Approx(100.0).epsilon(1e-3));
   CHECK(r.summary.max_position_error_m < 0.005);
   CHECK(r.summary.max_motor_voltage_V < 12.0);
@@ -44,8 +44,8 @@ TEST_CASE("halving the physics step changes the sine trajectory by less than 1e-
   rig::sim::RunOptions a, b;
   a.dt_s = 1e-3;
   b.dt_s = 5e-4;
-  const auto ra = run_sim("thesis_gains.json", ref, rig::sim::Scenario{}, a);
-  const auto rb = run_sim("thesis_gains.json", ref, rig::sim::Scenario{}, b);
+  const auto ra = run_sim(rig::test::thesis_gains(), ref, rig::sim::Scenario{}, a);
+  const auto rb = run_sim(rig::test::thesis_gains(), ref, rig::sim::Scenario{}, b);
   REQUIRE(ra.log.rows() == rb.log.rows());
   double worst = 0;
   for (std::size_t i = 0; i < ra.log.rows(); ++i)
@@ -57,7 +57,7 @@ TEST_CASE("halving the physics step changes the sine trajectory by less than 1e-
 
 TEST_CASE("30-degree rotation (7.2.1, Table 7.1 gains, the thesis's model driver): within 1 degree") {
   rig::sim::Scenario sc = rig::sim::load_scenario("rotation-ideal-driver");
-  const auto r = run_sim("table71_gains.json", read_file(fixture("rotation_ref.csv")), sc);
+  const auto r = run_sim(rig::test::table71_gains(), read_file(fixture("rotation_ref.csv")), sc);
   CHECK(r.summary.max_heading_error_rad < 1.0 * std::numbers::pi / 180);
   CHECK(r.col("theta").back() == doctest::Approx(std::numbers::pi / 6).epsilon(0.03));
 }
@@ -66,7 +66,7 @@ TEST_CASE("chapter 7: the driver's minimum speed makes the body limit-cycle at a
   const rig::sim::AirsatModel m = rig::sim::load_airsat_model("airsat");
   const double predicted = m.wheel_inertia_kgm2() * m.driver_min_speed_rad_s / m.inertia_kgm2; // eq. 7.2.3
   CHECK(predicted == doctest::Approx(0.02).epsilon(0.05));
-  const auto r = run_sim("thesis_gains.json", rig::test::hold_zero(60), rig::sim::load_scenario("chapter7"));
+  const auto r = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(60), rig::sim::load_scenario("chapter7"));
   // before the push at 20 s the body oscillates at about the predicted speed, and keeps doing so
   const double before = peak_abs(r, "omega", 8, 20);
   CHECK(before > 0.7 * predicted);
@@ -75,7 +75,7 @@ TEST_CASE("chapter 7: the driver's minimum speed makes the body limit-cycle at a
 }
 
 TEST_CASE("chapter 7 cut-off: after the push settles the body's rate falls below 0.005 rad/s") {
-  const auto r = run_sim("thesis_gains.json", rig::test::hold_zero(60), rig::sim::load_scenario("chapter7-cutoff"));
+  const auto r = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(60), rig::sim::load_scenario("chapter7-cutoff"));
   CHECK(peak_abs(r, "omega", 8, 20) < 0.005);   // the motor stays off while nothing happens
   CHECK(peak_abs(r, "omega", 20, 25) > 0.05);   // the push
   CHECK(peak_abs(r, "omega", 35, 64) < 0.005);  // settled

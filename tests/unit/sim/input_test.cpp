@@ -20,7 +20,7 @@ Exit code_of(const std::function<void()>& f, std::string* message = nullptr) {
   return Exit::ok;
 }
 
-void run_ref(const std::string& csv) { rig::test::run_sim("thesis_gains.json", csv, rig::sim::Scenario{}); }
+void run_ref(const std::string& csv) { rig::test::run_sim(rig::test::thesis_gains(), csv, rig::sim::Scenario{}); }
 
 } // namespace
 
@@ -72,5 +72,21 @@ TEST_CASE("scenario: unknown keys and bad values name their JSON path") {
 TEST_CASE("a physics step that does not divide the control period is a usage error") {
   rig::sim::RunOptions o;
   o.dt_s = 3e-3;
-  CHECK(code_of([&] { rig::test::run_sim("thesis_gains.json", rig::test::hold_zero(1), rig::sim::Scenario{}, o); }) == Exit::usage);
+  CHECK(code_of([&] { rig::test::run_sim(rig::test::thesis_gains(), rig::test::hold_zero(1), rig::sim::Scenario{}, o); }) == Exit::usage);
+}
+
+// 1e-6: Octave's lqr is that far off on the weakly weighted heading integral (-3.47e-5)
+TEST_CASE("lqi-gains' designs match the Octave lqr fixtures the tests were first written against") {
+  const struct {
+    rigfw::LqiGains<double> designed;
+    const char* fixture;
+  } pairs[] = {{rig::test::thesis_gains(), "thesis_gains.json"}, {rig::test::table71_gains(), "table71_gains.json"}};
+  for (const auto& p : pairs) {
+    CAPTURE(p.fixture);
+    const auto octave = rig::sim::load_gains(rig::test::fixture(p.fixture), 0.01);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 6; ++c) CHECK(p.designed.K_state[r][c] == doctest::Approx(octave.K_state[r][c]).epsilon(1e-6).scale(1e-12));
+      for (int c = 0; c < 3; ++c) CHECK(p.designed.K_integral[r][c] == doctest::Approx(octave.K_integral[r][c]).epsilon(1e-6).scale(1e-12));
+    }
+  }
 }

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <string>
 
+#include "rig/control/design.hpp"
+#include "rig/io/cli.hpp"
 #include "rig/io/csv.hpp"
 #include "rig/sim/airsat_model.hpp"
 #include "rig/sim/airsat_run.hpp"
@@ -20,9 +22,29 @@ struct SimResult {
   [[nodiscard]] const std::vector<double>& col(const std::string& name) const { return log.data[*log.find(name)]; }
 };
 
-inline SimResult run_sim(const std::string& gains, const std::string& ref_csv, const sim::Scenario& sc, sim::RunOptions opt = {}) {
+//! Gains as lqi-gains designs them: the design document `design` (a name in share/rig, or JSON
+//! text starting with '{'), solved by the control library and read back through rig.gains/1.
+inline rigfw::LqiGains<double> designed_gains(const std::string& design) {
+  const io::Document doc = design.front() == '{' ? io::parse_json(design, "design.json")
+                                                 : io::load_json(io::find_model(design).string());
+  const control::Gains g = control::design_gains(control::read_design(doc));
+  const std::string text = control::gains_json(g, "test").dump();
+  return sim::read_gains(io::parse_json(text, "gains.json"), 0.01);
+}
+
+//! The thesis's sine-case design (share/rig/airsat-lqi.json: Appendix A's weights).
+inline rigfw::LqiGains<double> thesis_gains() { return designed_gains("airsat-lqi"); }
+
+//! The experimental tests' design (Table 7.1: Q = 1/eps^2, R = 1/max^2).
+inline rigfw::LqiGains<double> table71_gains() {
+  return designed_gains(R"({"schema": "rig.design/1", "name": "airsat-table-7.1", "plant": "airsat",
+    "integrate": ["x", "y", "theta"],
+    "weights": {"Q": [625, 625, 1, 62500, 62500, 100, 625, 625, 0.0001], "R_max": [0.16, 0.16, 0.15]},
+    "dt": null, "integral_scale": 1})");
+}
+
+inline SimResult run_sim(const rigfw::LqiGains<double>& g, const std::string& ref_csv, const sim::Scenario& sc, sim::RunOptions opt = {}) {
   const sim::AirsatModel m = sim::load_airsat_model("airsat");
-  const auto g = sim::load_gains(fixture(gains), m.control_period_s);
   std::istringstream in(ref_csv);
   io::CsvReader reader(in, "ref.csv");
   std::ostringstream out;

@@ -20,8 +20,8 @@ double max_abs(const std::vector<double>& v) {
 
 TEST_CASE("IMU dead reckoning drifts (thesis 5.1.2), ideal sensing holds the origin") {
   const std::string ref = rig::test::hold_zero(30);
-  const auto ideal = run_sim("thesis_gains.json", ref, rig::sim::Scenario{});
-  const auto imu = run_sim("thesis_gains.json", ref, rig::sim::load_scenario("imu-sensing"));
+  const auto ideal = run_sim(rig::test::thesis_gains(), ref, rig::sim::Scenario{});
+  const auto imu = run_sim(rig::test::thesis_gains(), ref, rig::sim::load_scenario("imu-sensing"));
   CHECK(ideal.summary.max_position_error_m < 0.005);
   // an accelerometer bias of 2 mm/s^2 integrated twice: the board steers the true body away
   CHECK(imu.summary.max_position_error_m > 0.1);
@@ -33,25 +33,25 @@ TEST_CASE("tracker sensing: noisy and late, but it holds the body near the origi
   rig::sim::Scenario sc;
   sc.position = rig::sim::PositionSensing::tracker;
   sc.attitude = rig::sim::AttitudeSensing::tracker;
-  const auto r = run_sim("thesis_gains.json", rig::test::hold_zero(20), sc);
+  const auto r = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(20), sc);
   CHECK(r.summary.max_position_error_m > 0);
   CHECK(r.summary.max_position_error_m < 0.05);
   // the same seed gives the same run, another seed another
-  const auto again = run_sim("thesis_gains.json", rig::test::hold_zero(20), sc);
+  const auto again = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(20), sc);
   CHECK(again.summary.max_position_error_m == r.summary.max_position_error_m);
   rig::sim::RunOptions o;
   o.seed = 7;
-  const auto other = run_sim("thesis_gains.json", rig::test::hold_zero(20), sc, o);
+  const auto other = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(20), sc, o);
   CHECK(other.summary.max_position_error_m != r.summary.max_position_error_m);
 }
 
 TEST_CASE("a valve stuck open pushes the body away; one stuck closed leaves its direction unserved") {
-  const auto open = run_sim("thesis_gains.json", rig::test::hold_zero(20),
+  const auto open = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(20),
                             rig::sim::parse_scenario(R"({"schema":"rig.scenario/1","events":[{"type":"valve_fault","t":5,"valve":"+x","mode":"stuck_open"}]})", "s.json"));
   CHECK(open.summary.max_position_error_m > 0.05);
   CHECK(open.col("x").back() > 0.05);
   // the -x valve is stuck closed and a steady +x-ward push... the board cannot pull back
-  const auto closed = run_sim("thesis_gains.json", rig::test::hold_zero(20),
+  const auto closed = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(20),
                               rig::sim::parse_scenario(R"({"schema":"rig.scenario/1","events":[
                                 {"type":"valve_fault","t":0,"valve":"-x","mode":"stuck_closed"},
                                 {"type":"force","t":5,"f_world_N":[0.2,0]}]})", "s.json"));
@@ -59,14 +59,14 @@ TEST_CASE("a valve stuck open pushes the body away; one stuck closed leaves its 
 }
 
 TEST_CASE("a push is rejected by the integral action") {
-  const auto r = run_sim("thesis_gains.json", rig::test::hold_zero(40),
+  const auto r = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(40),
                          rig::sim::parse_scenario(R"({"schema":"rig.scenario/1","events":[{"type":"force","t":10,"f_world_N":[0,0.3]}]})", "s.json"));
   CHECK(r.summary.max_position_error_m > 0.001);
   CHECK(std::abs(r.col("e_y").back()) < 0.002);
 }
 
 TEST_CASE("gas: the bearings alone set the time left; thrust falls once the tank is under the regulator") {
-  const auto r = run_sim("thesis_gains.json", rig::test::hold_zero(10), rig::sim::Scenario{});
+  const auto r = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(10), rig::sim::Scenario{});
   const rig::sim::AirsatModel m = rig::sim::load_airsat_model("airsat");
   CHECK(r.summary.gas_used_kg > m.bearing_flow_kg_s * r.summary.duration_s * 0.999);
   CHECK(r.summary.time_left_s > 600);
