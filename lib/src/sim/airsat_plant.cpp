@@ -19,8 +19,9 @@ AirsatPlant::AirsatPlant(const AirsatModel& model, const Surface& surface, const
     : m_(model), surface_(surface), errors_(errors) {
   gas_ = NozzleGas{std::numbers::pi / 4 * m_.throat_diameter_m * m_.throat_diameter_m, m_.gas_temperature_K, m_.gamma,
                    m_.gas_constant, m_.ambient_pressure_Pa};
-  // the motor's electrical time constant bounds the RK4 substep (stiffness)
-  max_substep_s_ = m_.inductance_H / m_.resistance_ohm;
+  // the motor's electrical time constant bounds the RK4 substep (stiffness): h <= 1.25 L/R keeps
+  // RK4's decay of a current transient within 7 % of the exact exp(-h R/L) per substep
+  max_substep_s_ = 1.25 * m_.inductance_H / m_.resistance_ohm;
   // body directions of the four valves' thrust: +x, -x, +y, -y, each turned by its misalignment
   const double base[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
   for (std::size_t j = 0; j < 4; ++j) {

@@ -121,6 +121,9 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
     if (e.kind == ScenarioEvent::Kind::command) commands.push_back({e.t_s, e.line});
   std::stable_sort(commands.begin(), commands.end(), [](const Command& a, const Command& b) { return a.t < b.t; });
   std::size_t next_command = 0;
+  const bool uses_imu = sc.attitude == AttitudeSensing::imu || sc.position == PositionSensing::imu;
+  const bool uses_tracker = sc.attitude == AttitudeSensing::tracker || sc.position == PositionSensing::tracker;
+  const bool uses_random = std::any_of(sc.events.begin(), sc.events.end(), [](const ScenarioEvent& e) { return e.kind == ScenarioEvent::Kind::random_force; });
 
   const ValveParams vp{m.pwm_period_s, m.valve_min_duty, m.valve_max_duty, m.valve_filter_tau_s};
   std::array<ValveState, 4> valves{};
@@ -168,7 +171,8 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
       for (const auto& e : sc.events)
         if (e.kind == ScenarioEvent::Kind::valve_fault && e.t_s <= t + eps_s) valves[static_cast<std::size_t>(e.valve)].fault = e.fault;
       while (next_command < commands.size() && commands[next_command].t <= t + eps_s) serial.send_line(commands[next_command++].line);
-      for (double& r : rand_f) r = normal(disturbance_rng);
+      if (uses_random)
+        for (double& r : rand_f) r = normal(disturbance_rng);
       // sensors
       AirsatOutputs o;
       AirsatState ds;
@@ -178,14 +182,21 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
       const double ax = (s.vx - v_prev[0]) / period, ay = (s.vy - v_prev[1]) / period;
       v_prev[0] = s.vx;
       v_prev[1] = s.vy;
-      const ImuReading r = imu.sample(s, tick == 0 ? 0.0 : ax, tick == 0 ? 0.0 : ay);
-      for (int i = 0; i < 3; ++i) {
-        imu_pins.sample.gyro_rad_s[i] = r.gyro[i];
-        imu_pins.sample.accel_m_s2[i] = r.accel[i];
+      // noise is drawn only for the sensors in use (each has its own seeded stream)
+      if (uses_imu) {
+        const ImuReading r = imu.sample(s, tick == 0 ? 0.0 : ax, tick == 0 ? 0.0 : ay);
+        for (int i = 0; i < 3; ++i) {
+          imu_pins.sample.gyro_rad_s[i] = r.gyro[i];
+          imu_pins.sample.accel_m_s2[i] = r.accel[i];
+        }
+      } else {
+        imu_pins.sample = {};
+        imu_pins.sample.gyro_rad_s[2] = s.omega;
+        imu_pins.sample.accel_m_s2[2] = m.gravity_m_s2;
       }
       const double truth[6] = {s.x, s.y, s.theta, s.vx, s.vy, s.omega};
-      double tracked[6];
-      tracker.sample(s, tracked);
+      double tracked[6] = {};
+      if (uses_tracker) tracker.sample(s, tracked);
       for (int i = 0; i < 6; ++i) {
         const bool pos = i == 0 || i == 1 || i == 3 || i == 4;
         const bool use_tracker = pos ? sc.position == PositionSensing::tracker : sc.attitude == AttitudeSensing::tracker;

@@ -61,8 +61,8 @@ class AirsatPlant {
 
   //! Time derivative of the state; `out`, if given, receives the derived quantities.
   void derivative(const AirsatState& s, const AirsatInput& u, AirsatState& ds, AirsatOutputs* out = nullptr) const;
-  //! Advances the state by `h_s` with classical RK4, in substeps no longer than the motor's
-  //! electrical time constant L/R (the stiff part).
+  //! Advances the state by `h_s` with classical RK4, in substeps no longer than 1.25 times the
+  //! motor's electrical time constant L/R (the stiff part).
   void advance(AirsatState& s, const AirsatInput& u, double h_s) const;
   //! The armature voltage the driver applies at this state.
   [[nodiscard]] double driver_voltage(const AirsatState& s, const DriverInput& d, bool* limited = nullptr) const;
