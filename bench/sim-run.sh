@@ -7,18 +7,13 @@ set -euo pipefail
 build=${1:-../build}
 here=$(cd "$(dirname "$0")" && pwd)
 bin=$build/bin/sim-run
-fixtures=$here/../tests/unit/sim/fixtures
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# the reference: gen-trajectory when built, else the committed fixture of the same case
-if [[ -x $build/bin/gen-trajectory ]]; then
-  "$build/bin/gen-trajectory" sine --a1 0.1 --a2 0.5 --omega 0.1 --t-end 25 --vmax 0.06 --amax 0.002 \
-    --dt 0.1 --duration 100 > "$work/ref.csv"
-else
-  cp "$fixtures/sine_ref.csv" "$work/ref.csv"
-fi
-cp "$fixtures/thesis_gains.json" "$work/gains.json"
 export RIG_SHARE=$here/../share/rig
+# the pipeline's first two stages, untimed
+"$build/bin/gen-trajectory" sine --a1 0.1 --a2 0.5 --omega 0.1 --t-end 25 --vmax 0.06 --amax 0.002 \
+  --dt 0.1 --duration 100 > "$work/ref.csv"
+"$build/bin/lqi-gains" design airsat-lqi > "$work/gains.json"
 cmd="$bin airsat --gains $work/gains.json --dt 0.001 $work/ref.csv > $work/run.csv"
 if command -v hyperfine > /dev/null; then
   hyperfine --warmup 2 --runs 15 --export-json "$work/h.json" -n sim-run "$cmd" > /dev/null

@@ -8,8 +8,6 @@
 
 #include "run_helpers.hpp"
 
-using rig::test::fixture;
-using rig::test::read_file;
 using rig::test::run_sim;
 
 namespace {
@@ -26,7 +24,7 @@ double peak_abs(const rig::test::SimResult& r, const std::string& col, double t0
 } // namespace
 
 TEST_CASE("thesis sine case (4.2.5): position error under 5 mm, motor under 12 V and 2 x 55 mN m") {
-  const auto r = run_sim(rig::test::thesis_gains(), read_file(fixture("sine_ref.csv")), rig::sim::Scenario{});
+  const auto r = run_sim(rig::test::thesis_gains(), rig::test::thesis_sine_ref(), rig::sim::Scenario{});
   CHECK(r.summary.running_s == doctest::Approx(100.0).epsilon(1e-3));
   CHECK(r.summary.max_position_error_m < 0.005);
   CHECK(r.summary.max_motor_voltage_V < 12.0);
@@ -40,7 +38,7 @@ TEST_CASE("thesis sine case (4.2.5): position error under 5 mm, motor under 12 V
 }
 
 TEST_CASE("halving the physics step changes the sine trajectory by less than 1e-6 m") {
-  const std::string ref = read_file(fixture("sine_ref.csv"));
+  const std::string ref = rig::test::thesis_sine_ref();
   rig::sim::RunOptions a, b;
   a.dt_s = 1e-3;
   b.dt_s = 5e-4;
@@ -57,7 +55,7 @@ TEST_CASE("halving the physics step changes the sine trajectory by less than 1e-
 
 TEST_CASE("30-degree rotation (7.2.1, Table 7.1 gains, the thesis's model driver): within 1 degree") {
   rig::sim::Scenario sc = rig::sim::load_scenario("rotation-ideal-driver");
-  const auto r = run_sim(rig::test::table71_gains(), read_file(fixture("rotation_ref.csv")), sc);
+  const auto r = run_sim(rig::test::table71_gains(), rig::test::rotation_ref(), sc);
   CHECK(r.summary.max_heading_error_rad < 1.0 * std::numbers::pi / 180);
   CHECK(r.col("theta").back() == doctest::Approx(std::numbers::pi / 6).epsilon(0.03));
 }

@@ -11,6 +11,7 @@
 #include "rig/sim/airsat_run.hpp"
 #include "rig/sim/gains.hpp"
 #include "rig/sim/scenario.hpp"
+#include "rig/traj/generate.hpp"
 
 namespace rig::test {
 
@@ -60,6 +61,43 @@ inline std::string read_file(const std::string& path) {
   std::stringstream ss;
   ss << f.rdbuf();
   return ss.str();
+}
+
+//! A reference as gen-trajectory writes it, generated in-process by the traj library.
+inline std::string generated(const traj::GenerateOptions& o) {
+  std::istringstream in;
+  std::ostringstream out;
+  traj::generate(o, in, "-", out, "# test");
+  return out.str();
+}
+
+//! The thesis's sine (4.2.4, Table 4.2): gen-trajectory sine --a1 0.1 --a2 0.5 --omega 0.1
+//! --t-end 25 --vmax 0.06 --amax 0.002 --dt 0.1 --duration 100 (heading along the tangent, Fig. 4.19).
+inline std::string thesis_sine_ref() {
+  traj::GenerateOptions o;
+  o.shape = "sine";
+  o.a1 = 0.1;
+  o.a2 = 0.5;
+  o.omega = 0.1;
+  o.t_end = 25;
+  o.limits.v_max = 0.06;
+  o.limits.a_max = 0.002;
+  o.period_s = 0.1;
+  o.duration_s = 100;
+  return generated(o);
+}
+
+//! The 30-degree rotation of 7.2.1: gen-trajectory rotate --angle pi/6 --omega-max 0.075
+//! --alpha-max 0.015 --duration 60.
+inline std::string rotation_ref() {
+  traj::GenerateOptions o;
+  o.shape = "rotate";
+  o.angle_rad = 0.5235987755982988;
+  o.omega_max = 0.075;
+  o.alpha_max = 0.015;
+  o.period_s = 0.1;
+  o.duration_s = 60;
+  return generated(o);
 }
 
 //! A reference holding zero pose for `seconds`.
