@@ -18,10 +18,11 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.footer(
         "Examples:\n"
-        "  gen-trajectory sine --vmax 0.06 --amax 0.002 > ref.csv\n"
-        "  lqi-gains design --plant airsat > gains.json\n"
+        "  gen-trajectory sine --vmax 0.06 --amax 0.002 --duration 100 > ref.csv\n"
+        "  lqi-gains design airsat-lqi > gains.json\n"
         "  sim-run airsat --gains gains.json --summary run.json < ref.csv > run.csv\n"
-        "  sim-run airsat --gains gains.json --scenario chapter7-cutoff < hold.csv > run.csv");
+        "  gen-trajectory hold --duration 60 | sim-run airsat --gains gains.json --scenario chapter7-cutoff > run.csv\n"
+        "See sim-run(1); exit status: 0 ok, 1 diverged, 2 usage, 65 bad input, 66 missing file, 74 I/O error");
     auto* airsat = app.add_subcommand("airsat", "the Airsat free-flyer: LQI board code, valves, reaction wheel (thesis 002)");
     std::string gains_path, model = "airsat", scenario_name, summary_path, input = "-";
     rig::sim::RunOptions opt;
