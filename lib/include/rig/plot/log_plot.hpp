@@ -1,0 +1,69 @@
+#pragma once
+// log-plot: figures of CSV logs (issue 6). Options as the command line gives them, the figure
+// they describe, and the whole run from files to the output.
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rig/io/csv.hpp"
+#include "rig/plot/figure.hpp"
+#include "rig/plot/render.hpp"
+
+namespace rig::plot {
+
+//! One --xy pair of columns.
+struct PathSpec {
+  std::string x, y;
+};
+
+//! What to plot, as the command line says it.
+struct PlotOptions {
+  std::vector<std::string> files;                //!< CSV logs; empty: stdin
+  std::vector<std::string> labels;               //!< one per file; default: the file's name
+  std::string x;                                 //!< the x column; empty: t (or the row number without t)
+  std::vector<std::vector<std::string>> panels;  //!< columns of each panel; empty: every other column in one
+  std::vector<PathSpec> paths;                   //!< --xy pairs, all in one panel with equal scale
+  std::vector<std::pair<std::size_t, HLine>> hlines; //!< a limit line and its panel's index
+  std::string events;                            //!< a state column whose changes are marked
+  std::string title;
+};
+
+//! Where the picture goes and how big it is.
+struct OutputOptions {
+  std::string path;   //!< -o; empty or "-": stdout
+  std::string format; //!< svg, png, pdf, text; empty: by the extension of path
+  Page page;
+};
+
+//! A log read for plotting: its label and the columns the figure needs.
+struct Log {
+  std::string label;
+  std::string name; //!< for diagnostics
+  std::vector<std::string> columns;
+  std::vector<Values> values; //!< by column index; only the needed columns are filled
+  std::size_t rows = 0;
+};
+
+//! Reads the rest of a CSV log, keeping the columns `needed` (the others are checked but not
+//! kept). An unknown column is a data error that lists the columns there are; so is a log with
+//! no rows.
+Log read_log(io::CsvReader& reader, const std::vector<std::string>& needed);
+
+//! The columns a plot needs from every log (x, series, events), after the defaults are applied
+//! for the columns of `header`.
+std::vector<std::string> needed_columns(const PlotOptions& options, const std::vector<std::string>& header);
+
+//! The figure of the logs: series, axis labels with units, legend labels, events, limits.
+Figure build_figure(const PlotOptions& options, const std::vector<Log>& logs);
+
+//! The output format for the options: --format, else the extension of -o, else SVG on a pipe
+//! and the terminal preview on a terminal. Unknown names are a usage error.
+std::string choose_format(const OutputOptions& output, bool stdout_is_terminal);
+
+//! The whole program: reads the logs (stdin when there are none), builds the figure and writes
+//! it; a file appears only when all went well.
+int run_log_plot(const PlotOptions& plot, const OutputOptions& output, std::istream& in, std::ostream& out,
+                 bool stdout_is_terminal);
+
+} // namespace rig::plot

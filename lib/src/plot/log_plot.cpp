@@ -1,0 +1,100 @@
+// The log-plot program (log_plot.hpp): options checked, logs read, figure drawn and written.
+#include "rig/plot/log_plot.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "rig/io/cli.hpp"
+#include "rig/plot/preview.hpp"
+
+namespace rig::plot {
+
+namespace {
+
+// option combinations that cannot be drawn, and sizes that make no picture
+void check_options(const PlotOptions& plot, const OutputOptions& output) {
+  if (!plot.paths.empty()) {
+    if (!plot.panels.empty()) fail_usage("--xy draws paths and cannot be combined with --y or --panel");
+    if (!plot.x.empty()) fail_usage("--xy gives its own x column and cannot be combined with --x");
+    if (!plot.events.empty()) fail_usage("--events marks changes along a time axis and cannot be combined with --xy");
+  }
+  if (plot.labels.size() > std::max<std::size_t>(plot.files.size(), 1))
+    fail_usage(fmt::format("{} labels for {} input files: give at most one --label per file", plot.labels.size(),
+                           std::max<std::size_t>(plot.files.size(), 1)));
+  const Page& p = output.page;
+  if (!(p.width_px >= 100 && p.width_px <= 20000 && p.height_px >= 100 && p.height_px <= 20000))
+    fail_usage(fmt::format("--size {}x{} is out of range: expected 100 to 20000 pixels each way", p.width_px, p.height_px));
+  if (!(p.dpi >= 10 && p.dpi <= 2400)) fail_usage(fmt::format("--dpi {} is out of range: expected 10 to 2400", p.dpi));
+}
+
+// a log's label: --label, else its file name
+std::string log_label(const PlotOptions& plot, std::size_t i) {
+  if (i < plot.labels.size()) return plot.labels[i];
+  if (plot.files.empty() || plot.files[i] == "-") return "stdin";
+  return std::filesystem::path(plot.files[i]).filename().string();
+}
+
+} // namespace
+
+std::string choose_format(const OutputOptions& output, bool stdout_is_terminal) {
+  static const std::vector<std::string> known{"svg", "png", "pdf", "text"};
+  if (!output.format.empty()) {
+    if (std::find(known.begin(), known.end(), output.format) == known.end())
+      fail_usage(fmt::format("unknown --format '{}': expected svg, png, pdf or text", output.format));
+    return output.format;
+  }
+  if (output.path.empty() || output.path == "-") return stdout_is_terminal ? "text" : "svg";
+  std::string ext = std::filesystem::path(output.path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".svg" || ext == ".png" || ext == ".pdf") return ext.substr(1);
+  fail_usage(fmt::format("cannot tell the format of '{}' from its extension: use .svg, .png or .pdf, or --format", output.path));
+}
+
+int run_log_plot(const PlotOptions& plot, const OutputOptions& output, std::istream& in, std::ostream& out,
+                 bool stdout_is_terminal) {
+  check_options(plot, output);
+  const std::string format = choose_format(output, stdout_is_terminal);
+  const bool to_stdout = output.path.empty() || output.path == "-";
+  // open the output first, so an unwritable path fails before a long read; the file appears
+  // only at commit()
+  std::optional<io::Output> file;
+  if (!to_stdout) file.emplace(output.path);
+
+  // the logs; the first one's header decides the default columns
+  std::vector<Log> logs;
+  const std::vector<std::string> inputs = plot.files.empty() ? std::vector<std::string>{"-"} : plot.files;
+  std::vector<std::string> needed;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    io::Input input(inputs[i]);
+    io::CsvReader reader(inputs[i] == "-" ? in : input.stream(), input.name());
+    if (i == 0) needed = needed_columns(plot, reader.columns());
+    logs.push_back(read_log(reader, needed));
+    logs.back().label = log_label(plot, i);
+  }
+  const Figure figure = build_figure(plot, logs);
+
+  // the picture, whole, before anything is written
+  std::string bytes;
+  if (format == "text") {
+    TextPage page;
+    if (to_stdout && stdout_is_terminal) page = terminal_page();
+    bytes = preview(figure, page);
+  } else {
+    bytes = render(figure, output.page, format == "svg" ? Format::svg : format == "png" ? Format::png : Format::pdf);
+  }
+  if (file) {
+    file->stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file->commit();
+  } else {
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) fail_io("cannot write the output");
+  }
+  return 0;
+}
+
+} // namespace rig::plot
