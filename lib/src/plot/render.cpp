@@ -212,6 +212,17 @@ void set_pdf_date(cairo_surface_t* pdf) {
   cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, date);
 }
 
+// cairo names the SVG's top group after a process-wide surface counter ("surface6" for the
+// sixth surface made); a fixed name keeps the bytes the same however many came before
+void name_svg_group(std::string& svg) {
+  const std::string head = "<g id=\"surface";
+  const auto at = svg.find(head);
+  if (at == std::string::npos) return;
+  const auto end = svg.find('"', at + head.size());
+  if (end == std::string::npos) return;
+  svg.replace(at, end - at, "<g id=\"figure");
+}
+
 } // namespace
 
 std::string render(const Figure& figure, const Page& page, Format format) {
@@ -247,6 +258,7 @@ std::string render(const Figure& figure, const Page& page, Format format) {
   if (format == Format::png) check(cairo_surface_write_to_png_stream(surface.get(), append, &bytes), "PNG");
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), "page");
+  if (format == Format::svg) name_svg_group(bytes);
   return bytes;
 }
 

@@ -65,11 +65,12 @@ std::string unit_of(std::string_view column) {
   // angles and rates named by their symbol (theta1, omega_wheel)
   if (starts_with(base, "theta") || starts_with(base, "phi") || starts_with(base, "psi")) return "rad";
   if (starts_with(base, "omega")) return "rad/s";
-  // quantity words; F alone or followed by a subscript (F, Fx, F1) is a force
+  // quantity words; F alone or with a subscript (F, Fx, F1, F_left) is a force
   const std::string l = lower(base);
-  if ((base[0] == 'F' && (base.size() == 1 || !std::islower(static_cast<unsigned char>(base[1])))) ||
-      l.find("force") != std::string::npos)
-    return "N";
+  auto letter = [&](std::size_t i) { return i < base.size() && std::isalpha(static_cast<unsigned char>(base[i])); };
+  const bool f_subscript = base[0] == 'F' && (base.size() == 1 || !std::islower(static_cast<unsigned char>(base[1])) ||
+                                              (std::string_view("xyz").find(base[1]) != std::string_view::npos && !letter(2)));
+  if (f_subscript || l.find("force") != std::string::npos) return "N";
   if (starts_with(l, "tau") || l.find("torque") != std::string::npos) return "N·m";
   if (l.find("voltage") != std::string::npos) return "V";
   if (l.find("current") != std::string::npos) return "A";

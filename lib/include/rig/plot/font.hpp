@@ -13,6 +13,7 @@ namespace rig::plot {
 //! A point of a glyph stroke in em units: x to the right, y up from the baseline.
 struct StrokePoint {
   double x = 0, y = 0;
+  bool operator==(const StrokePoint&) const = default;
 };
 using Stroke = std::vector<StrokePoint>;
 
