@@ -3,6 +3,7 @@
 #include "rig/plot/render.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <ctime>
 #include <memory>
@@ -79,21 +80,22 @@ void draw_hlines(cairo_t* cr, const Panel& panel, const PanelLayout& p, double s
   }
 }
 
-// vertical markers in every panel; labels above the top panel where they do not overlap
-void draw_events(cairo_t* cr, const Figure& f, const std::vector<PanelLayout>& panels, double scale) {
+// vertical markers where the state changes, under the series
+void draw_event_lines(cairo_t* cr, const Figure& f, const PanelLayout& p, double scale) {
   if (f.events.empty()) return;
-  for (const auto& p : panels) {
-    for (const auto& e : f.events) {
-      const double x = crisp(p.px(e.x), scale);
-      line(cr, x, p.plot.y, x, p.plot.y + p.plot.h);
-    }
+  for (const auto& e : f.events) {
+    const double x = crisp(p.px(e.x), scale);
+    line(cr, x, p.plot.y, x, p.plot.y + p.plot.h);
   }
   set_color(cr, style::marker);
   cairo_set_line_width(cr, 1);
   dashes(cr, 3, 3);
   cairo_stroke(cr);
+}
+
+// their labels above the top panel, each where it does not overlap the one before
+void draw_event_labels(cairo_t* cr, const Figure& f, const PanelLayout& top) {
   double free_from = -1e300;
-  const auto& top = panels.front();
   for (const auto& e : f.events) {
     const double x = top.px(e.x);
     if (x < free_from) continue;
@@ -122,7 +124,7 @@ void draw_axes(cairo_t* cr, const PanelLayout& p, bool bottom, double scale) {
               VAlign::top, style::ink);
 }
 
-// the legend box in the top right corner of the plot area
+// the legend box in a corner of the plot area
 void draw_legend(cairo_t* cr, const Panel& panel, const PanelLayout& p) {
   if (!panel.legend || panel.series.size() < 2) return;
   const double row = style::tick_font + 5, sample = 22, gap = 6, inner = 6;
@@ -130,7 +132,23 @@ void draw_legend(cairo_t* cr, const Panel& panel, const PanelLayout& p) {
   for (const auto& s : panel.series) widest = std::max(widest, text_width(s.label, style::tick_font));
   const double w = inner + sample + gap + widest + inner;
   const double h = inner + row * static_cast<double>(panel.series.size()) - 5 + inner;
-  const double x = p.plot.x + p.plot.w - w - 8, y = p.plot.y + 8;
+  // the corner where the box hides the fewest points (top right first, on a tie)
+  double x = 0, y = 0;
+  std::size_t fewest = SIZE_MAX;
+  for (int corner = 0; corner < 4; ++corner) {
+    const double cx = corner % 2 == 0 ? p.plot.x + p.plot.w - w - 8 : p.plot.x + 8;
+    const double cy = corner < 2 ? p.plot.y + 8 : p.plot.y + p.plot.h - h - 8;
+    std::size_t hidden = 0;
+    for (const auto& s : panel.series) {
+      if (!s.x || !s.y) continue;
+      const std::size_t n = std::min(s.x->size(), s.y->size()), stride = std::max<std::size_t>(1, n / 4000);
+      for (std::size_t i = 0; i < n; i += stride) {
+        const double px = p.px((*s.x)[i]), py = p.py((*s.y)[i]);
+        hidden += px >= cx && px <= cx + w && py >= cy && py <= cy + h;
+      }
+    }
+    if (hidden < fewest) fewest = hidden, x = cx, y = cy;
+  }
   cairo_rectangle(cr, x, y, w, h);
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
   cairo_fill_preserve(cr);
@@ -162,16 +180,18 @@ void draw(cairo_t* cr, const Figure& f, const Page& page, double scale) {
     cairo_rectangle(cr, p.plot.x, p.plot.y, p.plot.w, p.plot.h);
     cairo_clip(cr);
     if (panel.grid) draw_grid(cr, p, scale);
+    draw_event_lines(cr, f, p, scale);
     for (const auto& s : panel.series) draw_series(cr, s, p, scale);
     cairo_restore(cr);
     draw_hlines(cr, panel, p, scale);
     draw_axes(cr, p, i + 1 == panels.size(), scale);
-    draw_legend(cr, panel, p);
     draw_text(cr, panel.y_label, style::pad + style::label_font * cap_height_em, p.plot.y + p.plot.h / 2, style::label_font,
               HAlign::center, VAlign::baseline, style::ink, -std::numbers::pi / 2);
   }
-  draw_events(cr, f, panels, scale);
+  // legends over everything in their panel
+  for (std::size_t i = 0; i < panels.size(); ++i) draw_legend(cr, f.panels[i], panels[i]);
   if (panels.empty()) return;
+  if (!f.events.empty()) draw_event_labels(cr, f, panels.front());
   const auto& last = panels.back();
   draw_text(cr, f.x_label, last.plot.x + last.plot.w / 2, page.height_px - style::pad - 3, style::label_font, HAlign::center,
             VAlign::baseline, style::ink);
