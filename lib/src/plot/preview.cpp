@@ -138,13 +138,21 @@ std::string preview(const Figure& f, const TextPage& page) {
     for (int r = 0; r < rows; ++r) {
       std::string label = r == 0 ? tick_label(y.hi, step / 10) : r == rows - 1 ? tick_label(y.lo, step / 10) : "";
       out += fit(label, label_width - 1, true) + " " + (r == 0 || r == rows - 1 ? "┤" : "│");
+      // cells in runs of one colour, each run painted once
+      std::string run;
+      int run_color = -1;
+      auto flush = [&] {
+        out += run_color >= 0 ? paint(run, panel.series[static_cast<std::size_t>(run_color)].color, page.color) : run;
+        run.clear();
+      };
       for (int c = 0; c < cols; ++c) {
         const auto i = static_cast<std::size_t>(r * cols + c);
-        std::string cell;
-        if (canvas.bits[i] == 0) cell = " ";
-        else append_utf8(cell, 0x2800 + canvas.bits[i]);
-        out += canvas.color[i] >= 0 ? paint(cell, panel.series[static_cast<std::size_t>(canvas.color[i])].color, page.color) : cell;
+        const int color = canvas.bits[i] == 0 ? -1 : canvas.color[i];
+        if (color != run_color) flush(), run_color = color;
+        if (canvas.bits[i] == 0) run += ' ';
+        else append_utf8(run, 0x2800 + canvas.bits[i]);
       }
+      flush();
       out += "\n";
     }
   }
