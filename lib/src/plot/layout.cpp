@@ -71,23 +71,29 @@ std::vector<PanelLayout> layout(const Figure& figure, const Page& page) {
   const double n = static_cast<double>(out.size());
   const double h = std::max(10.0, (page.height_px - top - bottom - style::panel_gap * (n - 1)) / n);
 
-  // horizontal: the left margin fits the widest y tick label
-  double widest = 0;
-  for (auto& p : out) {
-    p.y_ticks = nice_ticks(p.y, h / 35);
-    widest = std::max(widest, widest_label(p.y_ticks, style::tick_font));
-  }
-  const double left = style::pad + style::label_font + 10 + widest + style::tick_length + 4;
-  const double w = std::max(10.0, page.width_px - left - style::right_margin);
-
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    auto& p = out[i];
-    p.plot = {left, top + static_cast<double>(i) * (h + style::panel_gap), w, h};
-    if (figure.panels[i].equal_scale) {
-      equalize(p.x, p.y, w, h);
+  // horizontal: the left margin fits the widest y tick label; equal scale changes the y range
+  // and so the labels, so margin and ranges are settled together in a few rounds
+  const std::vector<PanelLayout> data = out;
+  double left = 0, w = 0;
+  for (int round = 0; round < 3; ++round) {
+    double widest = 0;
+    for (auto& p : out) {
       p.y_ticks = nice_ticks(p.y, h / 35);
-      for (auto& q : out) q.x = p.x; // x stays shared
+      widest = std::max(widest, widest_label(p.y_ticks, style::tick_font));
     }
+    left = style::pad + style::label_font + 10 + widest + style::tick_length + 4;
+    w = std::max(10.0, page.width_px - left - style::right_margin);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (!figure.panels[i].equal_scale) continue;
+      Range px = data[i].x, py = data[i].y;
+      equalize(px, py, w, h);
+      out[i].y = py;
+      for (auto& q : out) q.x = px; // x stays shared
+    }
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].plot = {left, top + static_cast<double>(i) * (h + style::panel_gap), w, h};
+    out[i].y_ticks = nice_ticks(out[i].y, h / 35);
   }
   for (auto& p : out) p.x_ticks = nice_ticks(p.x, w / 90);
   return out;
