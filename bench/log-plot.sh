@@ -36,7 +36,8 @@ runs = json.load(open(sys.argv[1]))["results"]
 base = runs[0]["median"]
 for r in runs:
     name = r["command"].split()[0].split("/")[-1]
-    print(f"{name:10s} median {r['median']*1e3:8.1f} ms  x{r['median']/base:5.2f} of log-plot")
+    cpu = (r["user"] + r["system"]) * 1e3
+    print(f"{name:10s} median {r['median']*1e3:8.1f} ms  x{r['median']/base:5.2f} of log-plot  (cpu user+sys {cpu:7.1f} ms)")
 print("target: log-plot under 1000 ms:", "met" if base < 1.0 else "NOT MET")
 PY
 else
