@@ -1,6 +1,9 @@
 // The log-plot program (log_plot.hpp): options checked, logs read, figure drawn and written.
 #include "rig/plot/log_plot.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <optional>
@@ -29,6 +32,13 @@ void check_options(const PlotOptions& plot, const OutputOptions& output) {
   if (!(p.width_px >= 100 && p.width_px <= 20000 && p.height_px >= 100 && p.height_px <= 20000))
     fail_usage(fmt::format("--size {}x{} is out of range: expected 100 to 20000 pixels each way", p.width_px, p.height_px));
   if (!(p.dpi >= 10 && p.dpi <= 2400)) fail_usage(fmt::format("--dpi {} is out of range: expected 10 to 2400", p.dpi));
+}
+
+// the size of an input that is a regular file (also stdin redirected from one), else 0
+std::uintmax_t input_size(const std::string& path) {
+  struct stat st {};
+  const bool ok = path == "-" ? ::fstat(STDIN_FILENO, &st) == 0 : ::stat(path.c_str(), &st) == 0;
+  return ok && S_ISREG(st.st_mode) ? static_cast<std::uintmax_t>(st.st_size) : 0;
 }
 
 // a log's label: --label, else its file name
@@ -72,7 +82,7 @@ int run_log_plot(const PlotOptions& plot, const OutputOptions& output, std::istr
     io::Input input(inputs[i]);
     io::CsvReader reader(inputs[i] == "-" ? in : input.stream(), input.name());
     if (i == 0) needed = needed_columns(plot, reader.columns());
-    logs.push_back(read_log(reader, needed));
+    logs.push_back(read_log(reader, needed, input_size(inputs[i])));
     logs.back().label = log_label(plot, i);
   }
   const Figure figure = build_figure(plot, logs);

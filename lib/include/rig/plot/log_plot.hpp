@@ -1,6 +1,7 @@
 #pragma once
 // log-plot: figures of CSV logs (issue 6). Options as the command line gives them, the figure
 // they describe, and the whole run from files to the output.
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <utility>
@@ -47,8 +48,8 @@ struct Log {
 
 //! Reads the rest of a CSV log, keeping the columns `needed` (the others are checked but not
 //! kept). An unknown column is a data error that lists the columns there are; so is a log with
-//! no rows.
-Log read_log(io::CsvReader& reader, const std::vector<std::string>& needed);
+//! no rows. `size_bytes`, the input's size when known (0 if not), lets the columns be sized once.
+Log read_log(io::CsvReader& reader, const std::vector<std::string>& needed, std::uintmax_t size_bytes = 0);
 
 //! The columns a plot needs from every log (x, series, events), after the defaults are applied
 //! for the columns of `header`.
