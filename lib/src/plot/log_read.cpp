@@ -1,6 +1,7 @@
 // Reading logs for plotting (log_plot.hpp): only the columns the figure needs are kept, so a
 // million-row log with many columns stays small.
 #include <algorithm>
+#include <new>
 
 #include <fmt/format.h>
 
@@ -19,7 +20,11 @@ void reserve(std::vector<std::vector<double>>& data, const io::CsvReader& reader
   const double row_bytes = n > 1 ? static_cast<double>(last_start) * static_cast<double>(n) / static_cast<double>(n - 1) : 8.0;
   const double rows = static_cast<double>(size_bytes) / std::max(row_bytes, 2.0) * 1.25 + 16;
   if (rows > 1e9) return; // beyond what we should reserve on a guess
-  for (auto& d : data) d.reserve(static_cast<std::size_t>(rows));
+  try {
+    for (auto& d : data) d.reserve(static_cast<std::size_t>(rows));
+  } catch (const std::bad_alloc&) {
+    // a guess too big for this machine: grow as rows come instead
+  }
 }
 
 } // namespace
