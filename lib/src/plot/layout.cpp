@@ -78,7 +78,7 @@ std::vector<PanelLayout> layout(const Figure& figure, const Page& page) {
   for (int round = 0; round < 3; ++round) {
     double widest = 0;
     for (auto& p : out) {
-      p.y_ticks = nice_ticks(p.y, h / 35);
+      p.y_ticks = nice_ticks(p.y, h / 25);
       widest = std::max(widest, widest_label(p.y_ticks, style::tick_font));
     }
     left = style::pad + style::label_font + 10 + widest + style::tick_length + 4;
@@ -93,9 +93,9 @@ std::vector<PanelLayout> layout(const Figure& figure, const Page& page) {
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i].plot = {left, top + static_cast<double>(i) * (h + style::panel_gap), w, h};
-    out[i].y_ticks = nice_ticks(out[i].y, h / 35);
+    out[i].y_ticks = nice_ticks(out[i].y, h / 25);
   }
-  for (auto& p : out) p.x_ticks = nice_ticks(p.x, w / 90);
+  for (auto& p : out) p.x_ticks = nice_ticks(p.x, w / 80);
   return out;
 }
 
