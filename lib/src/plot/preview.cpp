@@ -12,7 +12,6 @@
 
 #include "rig/plot/axis.hpp"
 #include "rig/plot/decimate.hpp"
-#include "rig/plot/font.hpp"
 
 namespace rig::plot {
 
