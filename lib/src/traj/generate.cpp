@@ -39,6 +39,8 @@ Move path_move(PathPtr path, const ProfileLimits& limits) {
 
 std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, const std::string& in_name) {
   if (o.points.empty()) return read_waypoints(in, in_name);
+  if (!o.input.empty() && o.input != "-")
+    fail_usage(fmt::format("--points and the waypoint file '{}' both give the waypoints; expected one of them", o.input));
   std::vector<Waypoint> pts;
   for (std::size_t i = 0; i < o.points.size(); ++i)
     pts.push_back({parse_point(o.points[i], "--points"), Where{fmt::format("--points (point {})", i + 1)}});
@@ -100,6 +102,8 @@ Plan make_plan(const GenerateOptions& o, std::istream& in, const std::string& in
   } else if (shape == "rotate") {
     // a turn in place with its own trapezoid (thesis 7.2.1: 30 degrees, alpha 0.015, omega 0.075)
     if (!(o.angle_rad != 0) || !std::isfinite(o.angle_rad)) fail_usage(fmt::format("--angle {} is not a nonzero angle in rad", o.angle_rad));
+    if (o.limits.j_max > 0)
+      fail_usage("rotate: --jmax limits the jerk along a path; a turn in place is shaped by --omega-max and --alpha-max");
     if (std::isinf(o.omega_max) || std::isinf(o.alpha_max))
       fail_usage("rotate needs --omega-max and --alpha-max (e.g. --omega-max 0.075 --alpha-max 0.015)");
     Move m;
@@ -131,7 +135,9 @@ int generate(const GenerateOptions& o, std::istream& in, const std::string& in_n
                   .length_m = 0,
                   .motion_time_s = sampler.motion_time_s(),
                   .precision = o.precision,
-                  .name = o.name};
+                  .name = o.name,
+                  .limits = o.limits,
+                  .heading = o.heading};
   for (const Move& m : plan.moves)
     if (m.path) info.length_m += m.path->length();
   if (o.filter_hz > 0) butter_lowpass(2, o.filter_hz, 1.0 / plan.period_s); // checks the cutoff before sampling
