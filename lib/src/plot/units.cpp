@@ -55,6 +55,8 @@ std::string unit_of(std::string_view column) {
       }
     }
   }
+  // an error named by the prefix e_ (e_x, e_theta) is in the unit of its quantity
+  if (base.size() > 2 && base.substr(0, 2) == "e_") base.remove_prefix(2);
   for (const auto& [name, unit] : standard)
     if (base == name) return std::string(unit);
   // per-leg columns: leg<l>_steer, leg<l>_wheel, leg<l>_theta1, leg<l>_theta2

@@ -29,6 +29,8 @@ TEST_CASE("references and errors keep the unit of their quantity") {
   CHECK(unit_of("theta_ref") == "rad");
   CHECK(unit_of("vx_ref") == "m/s");
   CHECK(unit_of("y_err") == "m");
+  CHECK(unit_of("e_x") == "m");
+  CHECK(unit_of("e_theta") == "rad");
 }
 
 TEST_CASE("units stated in the name, and quantity words") {
