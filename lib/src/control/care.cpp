@@ -112,18 +112,10 @@ RiccatiSolution care(RiccatiProblem p, const Where& where) {
   // converging at the rate ||dX|| cond, which is tiny once X is close)
   detail::Residual r = detail::care_residual_ext(p, X);
   const SchurSolver closed_loop(Ar - G * X);
-  for (int k = 0; k < 8 && r.relative > 0 && closed_loop.ok(); ++k) {
-    MatrixXd D;
-    if (!closed_loop.lyapunov(-r.matrix, D)) break;
-    MatrixXd X1 = X + D;
-    X1 = 0.5 * (X1 + X1.transpose()).eval();
-    detail::Residual r1 = detail::care_residual_ext(p, X1);
-    if (!(r1.norm < r.norm)) break;
-    X.swap(X1);
-    r = std::move(r1);
-    ++sol.refinements;
-    if (D.norm() <= 4e-16 * X.norm()) break; // the step no longer changes X
-  }
+  if (closed_loop.ok())
+    sol.refinements += detail::newton_refine(
+        X, r, [&](const MatrixXd& Xk) { return detail::care_residual_ext(p, Xk); },
+        [&](const MatrixXd& rhs, MatrixXd& D) { return closed_loop.lyapunov(rhs, D); });
 
   sol.X = X;
   sol.K = p.R.llt().solve(p.B.transpose() * X + p.N.transpose());

@@ -85,18 +85,10 @@ RiccatiSolution dare(RiccatiProblem p, const Where& where) {
   // converging at the rate ||dX|| cond, which is tiny once X is close)
   detail::Residual r = detail::dare_residual_ext(p, X);
   const SchurSolver closed_loop(p.A - p.B * gain(p, X));
-  for (int k = 0; k < 8 && r.relative > 0 && closed_loop.ok(); ++k) {
-    MatrixXd D;
-    if (!closed_loop.stein(-r.matrix, D)) break;
-    MatrixXd X1 = X + D;
-    X1 = 0.5 * (X1 + X1.transpose()).eval();
-    detail::Residual r1 = detail::dare_residual_ext(p, X1);
-    if (!(r1.norm < r.norm)) break;
-    X.swap(X1);
-    r = std::move(r1);
-    ++sol.refinements;
-    if (D.norm() <= 4e-16 * X.norm()) break; // the step no longer changes X
-  }
+  if (closed_loop.ok())
+    sol.refinements += detail::newton_refine(
+        X, r, [&](const MatrixXd& Xk) { return detail::dare_residual_ext(p, Xk); },
+        [&](const MatrixXd& rhs, MatrixXd& D) { return closed_loop.stein(rhs, D); });
 
   sol.X = X;
   sol.K = gain(p, X);
