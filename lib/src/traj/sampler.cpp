@@ -16,6 +16,9 @@ namespace {
 constexpr std::size_t max_settle_samples = 10'000'000;
 } // namespace
 
+// the most samples one run may write (10^9 rows is already some 150 GB of CSV)
+constexpr double max_samples = 1e9;
+
 Sampler::Sampler(const Plan& plan)
     : plan_(plan), limiter_(plan.heading.omega_max, plan.heading.alpha_max) {
   if (!(plan.period_s > 0) || !std::isfinite(plan.period_s))
@@ -38,6 +41,12 @@ Sampler::Sampler(const Plan& plan)
   if (plan.duration_s > 0 && plan.duration_s < motion_end_ * (1 - 1e-12))
     fail_usage(fmt::format("--duration {} is shorter than the motion, which takes {} s; expected at least that", plan.duration_s,
                            motion_end_));
+  // refuse a sample count no file could hold (and that would overflow the index)
+  const double samples = std::max(motion_end_, plan.duration_s) / plan.period_s;
+  if (!(samples <= max_samples))
+    fail_usage(fmt::format("the trajectory lasts {} s, which at --dt {} s is {:.3g} samples; expected at most {:.0g} "
+                           "(a longer --dt, a shorter --duration, or faster limits)",
+                           std::max(motion_end_, plan.duration_s), plan.period_s, samples, max_samples));
   last_theta_ = plan.start_theta_rad;
 }
 

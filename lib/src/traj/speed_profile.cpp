@@ -23,7 +23,8 @@ void check_limits(double distance, const ProfileLimits& l) {
   if (!(l.v_start >= 0 && l.v_start <= l.v_max))
     fail_usage(fmt::format("--v-start {} is not in [0, --vmax {}]", l.v_start, l.v_max));
   if (!(l.v_end >= 0 && l.v_end <= l.v_max)) fail_usage(fmt::format("--v-end {} is not in [0, --vmax {}]", l.v_end, l.v_max));
-  if (!(distance > 0) || !std::isfinite(distance)) fail_usage(fmt::format("the move's length {} is not positive", distance));
+  if (!(distance > 0) || !std::isfinite(distance))
+    fail_usage(fmt::format("the move's length {} m is not a finite length > 0; expected points a finite distance apart", distance));
 }
 
 } // namespace detail
