@@ -20,7 +20,14 @@ Discretized c2d_zoh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double d
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + m, n + m);
   M.topLeftCorner(n, n) = A * dt_s;
   M.topRightCorner(n, m) = B * dt_s;
+  // scaling and squaring needs ||M|| / 2^s small with s bounded; beyond that it loses the answer
+  if (M.cwiseAbs().colwise().sum().maxCoeff() > 1e100)
+    fail_data(fmt::format("dt {} s times the entries of A and B is too large to discretize (||[A B] dt|| > 1e100); "
+                          "expected a shorter sample period", dt_s));
   const Eigen::MatrixXd E = M.exp();
+  if (!E.allFinite())
+    fail_operation(fmt::format("e^(A dt) overflows at dt {} s (the plant grows by more than 1e308 over one period); "
+                               "expected a shorter sample period", dt_s));
   return {E.topLeftCorner(n, n), E.topRightCorner(n, m)};
 }
 

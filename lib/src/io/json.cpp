@@ -144,7 +144,24 @@ Json to_json_vector(const Eigen::VectorXd& v) {
   return out;
 }
 
+namespace {
+// the JSON pointer of the first non-finite number (JSON has none: nlohmann would print null)
+std::string first_nonfinite(const Json& v, const std::string& path) {
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) return path.empty() ? "/" : path;
+  if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (auto p = first_nonfinite(v[i], fmt::format("{}/{}", path, i)); !p.empty()) return p;
+  } else if (v.is_object()) {
+    for (const auto& [key, item] : v.items())
+      if (auto p = first_nonfinite(item, path + "/" + key); !p.empty()) return p;
+  }
+  return {};
+}
+} // namespace
+
 void write_json(std::ostream& out, const Json& doc) {
+  if (const std::string where = first_nonfinite(doc, ""); !where.empty())
+    fail_operation(fmt::format("the result holds a non-finite number at {}; nothing was written", where));
   out << doc.dump(2) << '\n';
   if (!out) fail_io("cannot write the output");
 }

@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <sstream>
+
 #include "rig/io/json.hpp"
 
 using rig::Error;
@@ -60,4 +63,17 @@ TEST_CASE("json: a number out of double range is a data error") {
     CHECK(e.code() == Exit::data);
     CHECK(e.diagnostic("prog") == "prog: big.json:1:7: a number is out of the range of a double: 1e999");
   }
+}
+
+TEST_CASE("json: a result with a non-finite number is refused, not written as null") {
+  std::ostringstream out;
+  io::Json doc = {{"schema", "x/1"}, {"K", {{1.0, std::nan("")}}}};
+  try {
+    io::write_json(out, doc);
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.code() == Exit::failed);
+    CHECK(e.message() == "the result holds a non-finite number at /K/0/1; nothing was written");
+  }
+  CHECK(out.str().empty());
 }
