@@ -5,6 +5,10 @@
 #include <limits>
 #include <numbers>
 
+#include <fmt/format.h>
+
+#include "rig/io/error.hpp"
+
 namespace rig::kin {
 
 namespace {
@@ -80,7 +84,14 @@ int best_choice(const std::array<std::array<std::optional<double>, 2>, leg_count
 
 double desaturation_scale(const Model& model, const std::array<Eigen::Vector2d, leg_count>& v_legs) {
   double fastest = 0;
-  for (const auto& v : v_legs) fastest = std::max(fastest, v.norm());
+  for (std::size_t l = 0; l < v_legs.size(); ++l) {
+    // hypot: a twist near the top of the double range must not overflow to a zero scale
+    const double speed = std::hypot(v_legs[l].x(), v_legs[l].y());
+    if (!std::isfinite(speed))
+      fail_data(fmt::format("leg {}'s wheel velocity is not a finite number (the twist or --centre is too large); "
+                            "expected a twist whose wheel speeds fit a double", l));
+    fastest = std::max(fastest, speed);
+  }
   return fastest > model.wheel_max_speed_mps ? model.wheel_max_speed_mps / fastest : 1.0;
 }
 
