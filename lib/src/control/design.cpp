@@ -145,6 +145,7 @@ Gains design_gains(const Design& d) {
   const bool lqi = p > 0;
   const std::string kind = lqi ? "lqi" : "lqr";
   const Where where{d.source};
+  require_semidefinite_cost(d.Q, d.R, d.N, where);
   if (!d.dt_s) {
     const Augmented aug = lqi ? integral_augment(m.A, m.B, d.C_integrated) : Augmented{m.A, m.B};
     g.A = aug.A;

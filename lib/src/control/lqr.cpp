@@ -1,4 +1,9 @@
 // LQR in both time domains, the LQI integral augmentation and the lqrd cost discretization.
+#include <algorithm>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -7,13 +12,35 @@
 
 namespace rig::control {
 
+// an LQR cost [Q N; N' R] must be >= 0 (its Schur complement Q - N R^-1 N'): a bare Riccati
+// equation may have an indefinite Q, but an indefinite cost has no optimal control to design
+void require_semidefinite_cost(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd& N, const Where& where) {
+  if (Q.rows() == 0 || Q.rows() != Q.cols() || R.rows() != R.cols() || !Q.allFinite() || !R.allFinite()) return; // care() says why
+  Eigen::MatrixXd S = 0.5 * (Q + Q.transpose());
+  if (N.size() != 0 && N.rows() == Q.rows() && N.cols() == R.rows()) {
+    const Eigen::LLT<Eigen::MatrixXd> llt(0.5 * (R + R.transpose()));
+    if (llt.info() != Eigen::Success) return; // care() refuses R
+    S -= N * llt.solve(N.transpose());
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (S + S.transpose()), Eigen::EigenvaluesOnly);
+  const double lmin = eig.eigenvalues()(0);
+  const double scale = std::max(Q.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+  if (lmin < -1e-12 * scale)
+    fail_data(fmt::format("the cost [Q N; N' R] is not positive semidefinite: Q - N R^-1 N' has the eigenvalue {}; "
+                          "expected Q >= 0 (and N small enough for R)",
+                          lmin),
+              where);
+}
+
 RiccatiSolution lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                     const Eigen::MatrixXd& N) {
+  require_semidefinite_cost(Q, R, N);
   return care(RiccatiProblem{A, B, Q, R, N});
 }
 
 RiccatiSolution dlqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                      const Eigen::MatrixXd& N) {
+  require_semidefinite_cost(Q, R, N);
   return dare(RiccatiProblem{A, B, Q, R, N});
 }
 

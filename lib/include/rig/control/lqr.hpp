@@ -7,6 +7,11 @@
 namespace rig::control {
 
 //! Continuous LQR: minimizes int x'Qx + u'Ru + 2x'Nu; u = -K x (as MATLAB/Octave lqr).
+//! Refuses an LQR cost [Q N; N' R] that is not positive semidefinite (exit 65); a bare CARE/DARE
+//! may have an indefinite Q, a design may not.
+void require_semidefinite_cost(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd& N,
+                               const Where& where = {});
+
 RiccatiSolution lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                     const Eigen::MatrixXd& N = {});
 //! Discrete LQR: minimizes sum x'Qx + u'Ru + 2x'Nu; u[k] = -K x[k] (as dlqr).
