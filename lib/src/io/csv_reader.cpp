@@ -40,14 +40,7 @@ CsvReader::CsvReader(std::istream& in, std::string name, Options options)
     : in_(in), name_(std::move(name)), options_(options), buffer_(chunk_bytes) {
   // comments and blank lines up to the header
   std::string_view line;
-  while (read_line(line)) {
-    std::size_t lead = 0;
-    const std::string_view t = trim(line, lead);
-    if (t.empty()) continue;
-    if (t.front() == '#') {
-      comments_.emplace_back(t);
-      continue;
-    }
+  if (read_content_line(line)) {
     parse_header(line);
     return;
   }
@@ -131,20 +124,23 @@ void CsvReader::parse_header(std::string_view line) {
   values_.assign(columns_.size(), 0.0);
 }
 
-bool CsvReader::next() {
-  std::string_view line;
+// the next line that is neither blank nor a comment; comments are kept as they pass
+bool CsvReader::read_content_line(std::string_view& line) {
   while (read_line(line)) {
     std::size_t lead = 0;
     const std::string_view t = trim(line, lead);
     if (t.empty()) continue;
-    if (t.front() == '#') {
-      comments_.emplace_back(t);
-      continue;
-    }
-    parse_row(line);
-    return true;
+    if (t.front() != '#') return true;
+    comments_.emplace_back(t);
   }
   return false;
+}
+
+bool CsvReader::next() {
+  std::string_view line;
+  if (!read_content_line(line)) return false;
+  parse_row(line);
+  return true;
 }
 
 void CsvReader::parse_row(std::string_view line) {

@@ -52,6 +52,7 @@ class CsvReader {
 
  private:
   bool read_line(std::string_view& line);
+  bool read_content_line(std::string_view& line);
   void parse_header(std::string_view line);
   void parse_row(std::string_view line);
 
