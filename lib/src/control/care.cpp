@@ -26,6 +26,66 @@ namespace {
 
 using Eigen::MatrixXd;
 
+// one Gauss-Jordan step on the n x n column-major z: every row loses f(i) times row k. Cloned
+// for AVX2 where the CPU has it (no FMA: the products round as in the baseline build, so the
+// results are the same bytes on every x86-64)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RIG_SANITIZE)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void eliminate(double* z, const double* f, Eigen::Index n, Eigen::Index k) {
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double r = z[j * n + k];
+    if (r == 0.0) continue;
+    double* col = z + j * n;
+    for (Eigen::Index i = 0; i < n; ++i) col[i] -= f[i] * r;
+  }
+}
+
+// Z <- Z^-1 in place by Gauss-Jordan elimination with partial pivoting (n^3 multiply-adds,
+// a third fewer than LU then inverse, in contiguous column loops); `logdet`, if given, gets
+// log|det Z|. False if a pivot is zero.
+template <class Mat>
+bool invert_in_place(Mat& Z, double* logdet) {
+  const Eigen::Index n = Z.rows();
+  constexpr int cap = Mat::MaxRowsAtCompileTime; // on the stack when Mat is
+  Eigen::Matrix<Eigen::Index, Eigen::Dynamic, 1, 0, cap, 1> swapped(n);
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, cap, 1> f(n);
+  double* z = Z.data();
+  // |det Z| = mantissa * 2^exponent, renormalized at each pivot (no overflow, no logs)
+  double mantissa = 1.0;
+  long exponent = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index p = k;
+    double largest = std::abs(z[k * n + k]);
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      const double a = std::abs(z[k * n + i]);
+      if (a > largest) largest = a, p = i;
+    }
+    const double pivot = z[k * n + p];
+    if (!(largest > 0.0)) return false;
+    if (logdet != nullptr) {
+      int e = 0;
+      mantissa = std::frexp(mantissa * largest, &e);
+      exponent += e;
+    }
+    swapped(k) = p;
+    if (p != k) Z.row(k).swap(Z.row(p));
+    // the multipliers leave column k, which becomes e_k, then row k is scaled by 1/pivot
+    for (Eigen::Index i = 0; i < n; ++i) f(i) = z[k * n + i];
+    f(k) = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) z[k * n + i] = 0.0;
+    z[k * n + k] = 1.0;
+    const double inv = 1.0 / pivot;
+    for (Eigen::Index j = 0; j < n; ++j) z[j * n + k] *= inv;
+    eliminate(z, f.data(), n, k);
+  }
+  // row swaps of Z are column swaps of Z^-1, undone in reverse order
+  for (Eigen::Index k = n - 1; k >= 0; --k)
+    if (swapped(k) != k) Z.col(k).swap(Z.col(swapped(k)));
+  if (logdet != nullptr) *logdet = std::log(mantissa) + static_cast<double>(exponent) * std::log(2.0);
+  return true;
+}
+
 // the sign of H by the scaled Newton iteration Z <- (Z/c + c Z^-1)/2; false if it fails.
 // Convergence is quadratic, so a step below 1e-7 leaves an error near 1e-14 (Higham 2008,
 // sec. 5.8), which the Newton refinement removes.
@@ -34,16 +94,16 @@ bool matrix_sign(Mat& Z, int& iterations) {
   const Eigen::Index n2 = Z.rows();
   double prev = std::numeric_limits<double>::infinity();
   bool scale = true;
+  Mat inverse(n2, n2);
   for (iterations = 1; iterations <= 100; ++iterations) {
-    const Eigen::PartialPivLU<Mat> lu(Z);
-    // |det Z|^(1/2n) from the LU diagonal, in logs to stay in range
+    inverse = Z;
+    // |det Z|^(1/2n), from the pivots' logs to stay in range
     double logdet = 0.0;
-    for (Eigen::Index i = 0; i < n2; ++i) logdet += std::log(std::abs(lu.matrixLU()(i, i)));
-    if (!std::isfinite(logdet)) return false; // singular: an eigenvalue at zero
+    if (!invert_in_place(inverse, scale ? &logdet : nullptr)) return false; // singular: an eigenvalue at zero
     const double c = scale ? std::exp(logdet / static_cast<double>(n2)) : 1.0;
-    Mat next = 0.5 * (Z / c + c * lu.inverse());
-    if (!next.allFinite()) return false;
+    Mat next = (0.5 / c) * Z + (0.5 * c) * inverse;
     const double delta = (next - Z).template lpNorm<1>() / next.template lpNorm<1>();
+    if (!std::isfinite(delta)) return false; // an entry of Z overflowed (or is NaN)
     Z.swap(next);
     if (delta < 1e-2) scale = false; // scaling only helps far from convergence
     if (delta < 1e-7 && !scale) return true;

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 
 #include "rig/control/lyapunov.hpp"
 
@@ -31,25 +30,51 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> blocks(const Eigen::MatrixXd&
   return out;
 }
 
-// solves K vec(Y) = vec(R) for a p x q block; false if K is numerically singular
+// solves K vec(Y) = vec(R) for a p x q block by Gaussian elimination with complete pivoting
+// (as LAPACK's DLASY2 does for these systems); false if K is numerically singular
 bool solve_small(const Small& K, const Blk& R, Eigen::Index p, Eigen::Index q, double scale, Blk& Y) {
   const double tol = 8.0 * std::numeric_limits<double>::epsilon() * scale;
-  if (p * q == 1) {
+  const int n = static_cast<int>(p * q);
+  Y.resize(p, q);
+  if (n == 1) {
     // 1 x 1: a scalar division (most blocks)
     if (std::abs(K(0, 0)) <= tol) return false;
-    Y.resize(1, 1);
     Y(0, 0) = R(0, 0) / K(0, 0);
     return true;
   }
-  Small rhs(p * q, 1);
-  for (Eigen::Index j = 0; j < q; ++j)
-    for (Eigen::Index i = 0; i < p; ++i) rhs(j * p + i, 0) = R(i, j);
-  const Eigen::FullPivLU<Small> lu(K);
-  if (std::abs(lu.matrixLU()(p * q - 1, p * q - 1)) <= tol) return false;
-  const Small y = lu.solve(rhs);
-  Y.resize(p, q);
-  for (Eigen::Index j = 0; j < q; ++j)
-    for (Eigen::Index i = 0; i < p; ++i) Y(i, j) = y(j * p + i, 0);
+  double a[4][4], x[4];
+  int col[4] = {0, 1, 2, 3}; // the unknown each column of a stands for
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) a[i][j] = K(i, j);
+    x[i] = R(i % p, i / p);
+  }
+  for (int k = 0; k < n; ++k) {
+    int pi = k, pj = k;
+    for (int i = k; i < n; ++i)
+      for (int j = k; j < n; ++j)
+        if (std::abs(a[i][j]) > std::abs(a[pi][pj])) pi = i, pj = j;
+    if (std::abs(a[pi][pj]) <= tol) return false;
+    if (pi != k) {
+      std::swap(a[pi], a[k]);
+      std::swap(x[pi], x[k]);
+    }
+    if (pj != k) {
+      for (int i = 0; i < n; ++i) std::swap(a[i][pj], a[i][k]);
+      std::swap(col[pj], col[k]);
+    }
+    for (int i = k + 1; i < n; ++i) {
+      const double f = a[i][k] / a[k][k];
+      for (int j = k + 1; j < n; ++j) a[i][j] -= f * a[k][j];
+      x[i] -= f * x[k];
+    }
+  }
+  double y[4];
+  for (int k = n - 1; k >= 0; --k) {
+    double s = x[k];
+    for (int j = k + 1; j < n; ++j) s -= a[k][j] * y[j];
+    y[k] = s / a[k][k];
+  }
+  for (int k = 0; k < n; ++k) Y(col[k] % p, col[k] / p) = y[k];
   return true;
 }
 
@@ -103,30 +128,56 @@ Eigen::VectorXcd SchurSolver::eigenvalues() const {
   return e;
 }
 
+// U' C U and U Y U'; small ones by coefficient loops, which beat the packed GEMM kernels below
+// about 24 x 24 (the size of most control designs)
+constexpr Eigen::Index lazy_below = 24;
+
+Eigen::MatrixXd SchurSolver::to_schur(const Eigen::MatrixXd& C) const {
+  if (C.rows() > lazy_below) return U_.transpose() * C * U_;
+  const Eigen::MatrixXd CU = C.lazyProduct(U_);
+  return U_.transpose().lazyProduct(CU);
+}
+
+Eigen::MatrixXd SchurSolver::from_schur(const Eigen::MatrixXd& Yt) const {
+  if (Yt.rows() > lazy_below) return U_ * Yt * U_.transpose();
+  const Eigen::MatrixXd YU = Yt.lazyProduct(U_.transpose());
+  return U_.lazyProduct(YU);
+}
+
 bool SchurSolver::lyapunov(const Eigen::MatrixXd& C, Eigen::MatrixXd& Y) const {
   const Eigen::Index n = T_.rows();
-  const Eigen::MatrixXd Ct = U_.transpose() * C * U_;
+  const Eigen::MatrixXd Ct = to_schur(C);
   const double scale = std::max(T_.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
   const auto bl = blocks(T_);
-  // T' Y + Y T = Ct: block (I, J) needs the blocks above it and to its left
+  // T' Y + Y T = Ct: block (I, J) needs the blocks above it and to its left, which leave
+  // R = Ct_IJ - sum_{K<I} T_KI' Y_KJ - sum_{L<J} Y_IL T_LJ (plain loops: the blocks are 1 or 2 wide)
   Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(n, n);
   Blk y, R;
   for (const auto& [i, p] : bl) {
     for (const auto& [j, q] : bl) {
-      R = Ct.block(i, j, p, q);
-      if (i > 0) R.noalias() -= T_.block(0, i, i, p).transpose() * Yt.block(0, j, i, q);
-      if (j > 0) R.noalias() -= Yt.block(i, 0, p, j) * T_.block(0, j, j, q);
+      R.resize(p, q);
+      for (Eigen::Index b = 0; b < q; ++b) {
+        const double* ycol = Yt.col(j + b).data();
+        const double* tcol = T_.col(j + b).data();
+        for (Eigen::Index a = 0; a < p; ++a) {
+          const double* t = T_.col(i + a).data();
+          double s = Ct(i + a, j + b);
+          for (Eigen::Index k = 0; k < i; ++k) s -= t[k] * ycol[k];
+          for (Eigen::Index l = 0; l < j; ++l) s -= Yt(i + a, l) * tcol[l];
+          R(a, b) = s;
+        }
+      }
       if (!solve_small(kron(Blk(T_.block(i, i, p, p)), Blk(T_.block(j, j, q, q)), false), R, p, q, scale, y)) return false;
       Yt.block(i, j, p, q) = y;
     }
   }
-  Y.noalias() = U_ * Yt * U_.transpose();
+  Y = from_schur(Yt);
   return true;
 }
 
 bool SchurSolver::stein(const Eigen::MatrixXd& C, Eigen::MatrixXd& Y) const {
   const Eigen::Index n = T_.rows();
-  const Eigen::MatrixXd Ct = U_.transpose() * C * U_;
+  const Eigen::MatrixXd Ct = to_schur(C);
   const auto bl = blocks(T_);
   // T' Y T - Y = Ct, block row by block row; M = Y T holds the finished rows
   Eigen::MatrixXd Yt = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n);
@@ -145,7 +196,7 @@ bool SchurSolver::stein(const Eigen::MatrixXd& C, Eigen::MatrixXd& Y) const {
     }
     M.middleRows(i, p).noalias() = Yt.middleRows(i, p) * T_;
   }
-  Y.noalias() = U_ * Yt * U_.transpose();
+  Y = from_schur(Yt);
   return true;
 }
 

@@ -2,6 +2,8 @@
 // Riccati residuals evaluated in extended precision (long double), so that the Newton steps
 // are mixed-precision iterative refinement: the error of X falls to the rounding level of X
 // itself instead of stalling at cond * eps.
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "rig/control/riccati.hpp"
@@ -23,7 +25,11 @@ Residual dare_residual_ext(const RiccatiProblem& p, const Eigen::MatrixXd& X);
 template <typename ResidualOf, typename Step>
 int newton_refine(Eigen::MatrixXd& X, Residual& r, ResidualOf residual_of, Step step) {
   int kept = 0;
-  for (int k = 0; k < 8 && r.relative > 0; ++k) {
+  // after the first step (which removes most of the error of the sign function or doubling
+  // solution), a relative residual below half the unit roundoff is what rounding the exact X
+  // to double would leave: a further step is unlikely to help and costs as much again
+  constexpr double floor = 0.5 * std::numeric_limits<double>::epsilon();
+  for (int k = 0; k < 8 && r.relative > (k == 0 ? 0.0 : floor); ++k) {
     Eigen::MatrixXd D;
     if (!step(-r.matrix, D)) break;
     Eigen::MatrixXd X1 = X + D;

@@ -19,6 +19,8 @@ class SchurSolver {
   [[nodiscard]] Eigen::VectorXcd eigenvalues() const;
 
  private:
+  [[nodiscard]] Eigen::MatrixXd to_schur(const Eigen::MatrixXd& C) const;   // U' C U
+  [[nodiscard]] Eigen::MatrixXd from_schur(const Eigen::MatrixXd& Yt) const; // U Yt U'
   Eigen::MatrixXd T_, U_;
   bool ok_ = false;
 };
