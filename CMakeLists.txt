@@ -14,6 +14,9 @@ option(RIG_TESTS "build the test suite" ON)
 option(RIG_BENCH "build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# a program records only the shared libraries it calls: log-plot needs cairo and its twenty-odd
+# dependencies, the other programs do not load them (each costs start-up time)
+add_link_options(LINKER:--as-needed)
 if(RIG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -33,8 +36,7 @@ include(cmake/RigHelpers.cmake)
 
 # programs land in one folder so tests and examples find them on PATH
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 enable_testing()
 add_subdirectory(firmware)

@@ -1,7 +1,10 @@
-# One shared library, librig; each module lists its own sources in src/<module>/sources.cmake.
+# One library, librig; each module lists its own sources in src/<module>/sources.cmake.
+# Static: a program then starts without loading and relocating a 2.6 MB shared object (and,
+# with --as-needed, without cairo unless it plots). `lqi-gains design` runs in about half the
+# time of the shared build, which is mostly process start (bench/lqi-gains.sh).
 configure_file(include/rig/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/rig/version.hpp @ONLY)
 
-add_library(rig SHARED)
+add_library(rig STATIC)
 target_include_directories(rig PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_BINARY_DIR}/include)
@@ -11,8 +14,7 @@ target_link_libraries(rig
 target_compile_definitions(rig PRIVATE
   RIG_SOURCE_SHARE_DIR="${CMAKE_SOURCE_DIR}/share/rig"
   RIG_INSTALL_SHARE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/rig")
-set_target_properties(rig PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-install(TARGETS rig LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS rig ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 foreach(module io traj control kin sim plot bus ota)
   include(src/${module}/sources.cmake OPTIONAL)
