@@ -2,10 +2,10 @@
 #include <cmath>
 #include <ostream>
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "rig/io/csv.hpp"
+#include "rig/io/number_text.hpp"
 
 namespace rig::io {
 
@@ -16,19 +16,16 @@ struct CsvWriter::Buffer {
 namespace {
 constexpr std::size_t stream_chunk_bytes = 1u << 20;
 
-// writes one number at out; `end`, if given, receives the iterator past it
+// one number at out: shortest round trip, or `precision` significant digits
 template <typename Out>
-void format_number(Out out, double value, int precision, Out* end = nullptr) {
-  if (value == 0.0) value = 0.0; // print -0 as 0
-  Out past = out;
-  // whole numbers below 1e15 (flags, counts) print as "{}" prints them, without the float path
-  if (precision == 0 && std::fabs(value) < 1e15 && value == std::trunc(value))
-    past = fmt::format_to(out, FMT_COMPILE("{}"), static_cast<long long>(value));
-  else if (precision > 0)
-    past = fmt::format_to(out, "{:.{}g}", value, precision);
-  else
-    past = fmt::format_to(out, FMT_COMPILE("{}"), value); // the same text as "{}", without parsing it per number
-  if (end != nullptr) *end = past;
+Out format_number(Out out, double value, int precision) {
+  if (precision > 0) {
+    if (value == 0.0) value = 0.0; // print -0 as 0
+    return fmt::format_to(out, "{:.{}g}", value, precision);
+  }
+  char text[max_number_chars];
+  const char* end = write_shortest(text, value);
+  return std::copy(static_cast<const char*>(text), end, out);
 }
 } // namespace
 
@@ -80,21 +77,25 @@ void CsvWriter::header(std::initializer_list<std::string_view> names) {
 
 void CsvWriter::row(std::span<const double> values) {
   auto& text = buf_->text;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i != 0) text.push_back(',');
-    if (options_.precision == 0) {
-      // shortest text straight into room at the end of the buffer: a plain pointer lets fmt
-      // inline its copies (at most 24 characters: "-2.2250738585072014e-308")
-      const std::size_t at = text.size();
-      text.resize(at + 32);
-      char* end = text.data() + at;
-      format_number(end, values[i], 0, &end);
-      text.resize(static_cast<std::size_t>(end - text.data()));
-    } else {
+  if (options_.precision == 0) {
+    // room for the whole row, then each number straight into it through a plain pointer
+    const std::size_t at = text.size();
+    text.resize(at + values.size() * (max_number_chars + 1) + 1);
+    char* const begin = text.data() + at;
+    char* p = begin;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i != 0) *p++ = ',';
+      p = write_shortest(p, values[i]);
+    }
+    *p++ = '\n';
+    text.resize(at + static_cast<std::size_t>(p - begin));
+  } else {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i != 0) text.push_back(',');
       format_number(fmt::appender(text), values[i], options_.precision);
     }
+    text.push_back('\n');
   }
-  text.push_back('\n');
   ++rows_;
   maybe_flush();
 }
