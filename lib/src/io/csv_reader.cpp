@@ -12,7 +12,9 @@ namespace rig::io {
 
 namespace {
 
-constexpr std::size_t chunk_bytes = 1u << 20;
+// a refill takes what the stream has buffered (a few KiB per read), so a larger chunk would
+// only be zeroed and paged in for nothing (1 MiB was 256 page faults per program start)
+constexpr std::size_t chunk_bytes = 64u << 10;
 
 // trim blanks and a trailing carriage return around a field
 std::string_view trim(std::string_view s, std::size_t& lead) {

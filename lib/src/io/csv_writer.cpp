@@ -1,6 +1,14 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <new>
 #include <ostream>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include <fmt/format.h>
 
@@ -9,12 +17,45 @@
 
 namespace rig::io {
 
+namespace {
+
+constexpr std::size_t stream_chunk_bytes = 1u << 20;
+
+// The held output is written once, front to back: with 4 KiB pages every 4 KiB of a table costs
+// a page fault (1800 of them for sim-run's 7 MB log, a third of its run time on a VM). Large
+// buffers are therefore aligned to 2 MiB and marked for transparent huge pages, which makes that
+// a handful of faults. Only a hint: where THP is off nothing changes.
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t huge = std::size_t{2} << 20;
+  HugePageAllocator() = default;
+  template <typename U>
+  explicit HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < huge) return std::allocator<T>().allocate(n);
+    void* p = std::aligned_alloc(huge, (bytes + huge - 1) / huge * huge);
+    if (p == nullptr) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, (bytes + huge - 1) / huge * huge, MADV_HUGEPAGE);
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < huge) std::allocator<T>().deallocate(p, n);
+    else std::free(p);
+  }
+  bool operator==(const HugePageAllocator&) const { return true; }
+};
+
+} // namespace
+
 struct CsvWriter::Buffer {
-  fmt::memory_buffer text;
+  fmt::basic_memory_buffer<char, fmt::inline_buffer_size, HugePageAllocator<char>> text;
 };
 
 namespace {
-constexpr std::size_t stream_chunk_bytes = 1u << 20;
 
 // one number at out: shortest round trip, or `precision` significant digits
 template <typename Out>
