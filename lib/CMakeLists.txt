@@ -10,7 +10,7 @@ target_include_directories(rig PUBLIC
   ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(rig
   PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 rig_firmware_core
-  PRIVATE Boost::boost PkgConfig::CAIRO)
+  PRIVATE Boost::boost PkgConfig::CAIRO Threads::Threads)
 target_compile_definitions(rig PRIVATE
   RIG_SOURCE_SHARE_DIR="${CMAKE_SOURCE_DIR}/share/rig"
   RIG_INSTALL_SHARE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/rig")

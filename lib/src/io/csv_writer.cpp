@@ -1,7 +1,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <condition_variable>
 #include <cstdlib>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
 #include <memory>
 #include <new>
 #include <ostream>
@@ -20,6 +26,9 @@ namespace rig::io {
 namespace {
 
 constexpr std::size_t stream_chunk_bytes = 1u << 20;
+// a table gets the formatting thread once it has this many rows (small ones never start it),
+// hands it rows in batches of this many, and waits when this many batches are queued
+constexpr std::size_t thread_after_rows = 4096, batch_rows = 1024, max_queued_batches = 8;
 
 // The held output is written once, front to back: with 4 KiB pages every 4 KiB of a table costs
 // a page fault (1800 of them for sim-run's 7 MB log, a third of its run time on a VM). Large
@@ -51,8 +60,27 @@ struct HugePageAllocator {
 
 } // namespace
 
+// Rows handed to the formatting thread: their numbers, one after another, and each row's size.
+struct RowBatch {
+  std::vector<double> values;
+  std::vector<std::uint32_t> sizes;
+};
+
+// The text (held, then streamed) and, on a large table, a second thread that formats rows while
+// the program computes the next ones: formatting the numbers is most of the work of a table
+// program (kin-solve, sim-run's log), and a machine has a second core. The worker owns `text`
+// and the stream while it runs; the program's thread only fills batches, and touches the text
+// again after drain(), which waits until the worker is idle (the mutex orders the two).
 struct CsvWriter::Buffer {
   fmt::basic_memory_buffer<char, fmt::inline_buffer_size, HugePageAllocator<char>> text;
+  std::thread worker;
+  std::mutex m;
+  std::condition_variable to_worker, to_program;
+  std::deque<RowBatch> queue;
+  std::vector<RowBatch> spare; // formatted batches, for reuse
+  RowBatch batch;              // being filled by the program
+  bool busy = false, stop = false;
+  std::exception_ptr error;
 };
 
 namespace {
@@ -82,9 +110,21 @@ CsvWriter::CsvWriter(std::ostream& out, Options options)
   buf_->text.reserve(std::min(std::max(options.hold_bytes, stream_chunk_bytes), std::size_t{64u << 20}) + (64u << 10));
 }
 
-CsvWriter::~CsvWriter() = default;
+CsvWriter::~CsvWriter() {
+  // a run that throws: stop the worker and discard what is queued
+  if (buf_->worker.joinable()) {
+    {
+      const std::lock_guard lock(buf_->m);
+      buf_->stop = true;
+      buf_->queue.clear();
+    }
+    buf_->to_worker.notify_one();
+    buf_->worker.join();
+  }
+}
 
 void CsvWriter::comment(std::string_view text) {
+  drain();
   auto out = std::back_inserter(buf_->text);
   if (text.empty() || text.front() != '#') fmt::format_to(out, "# ");
   fmt::format_to(out, "{}\n", text);
@@ -96,6 +136,7 @@ void CsvWriter::comments(std::span<const std::string> received, std::string_view
 }
 
 void CsvWriter::header(std::span<const std::string> names) {
+  drain();
   auto out = std::back_inserter(buf_->text);
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i != 0) buf_->text.push_back(',');
@@ -106,6 +147,7 @@ void CsvWriter::header(std::span<const std::string> names) {
 }
 
 void CsvWriter::header(std::initializer_list<std::string_view> names) {
+  drain();
   auto out = std::back_inserter(buf_->text);
   std::size_t i = 0;
   for (auto n : names) {
@@ -117,6 +159,20 @@ void CsvWriter::header(std::initializer_list<std::string_view> names) {
 }
 
 void CsvWriter::row(std::span<const double> values) {
+  ++rows_;
+  if (buf_->worker.joinable()) {
+    RowBatch& b = buf_->batch;
+    b.values.insert(b.values.end(), values.begin(), values.end());
+    b.sizes.push_back(static_cast<std::uint32_t>(values.size()));
+    if (b.sizes.size() >= batch_rows) submit();
+    return;
+  }
+  format_row(values);
+  maybe_flush();
+  if (rows_ == thread_after_rows && !options_.flush_each_row && std::thread::hardware_concurrency() > 1) start_worker();
+}
+
+void CsvWriter::format_row(std::span<const double> values) {
   auto& text = buf_->text;
   if (options_.precision == 0) {
     // room for the whole row, then each number straight into it through a plain pointer
@@ -137,8 +193,69 @@ void CsvWriter::row(std::span<const double> values) {
     }
     text.push_back('\n');
   }
-  ++rows_;
-  maybe_flush();
+}
+
+void CsvWriter::start_worker() {
+  Buffer& b = *buf_;
+  b.worker = std::thread([&b, this] {
+    std::unique_lock lock(b.m);
+    for (;;) {
+      b.to_worker.wait(lock, [&] { return b.stop || !b.queue.empty(); });
+      if (b.queue.empty()) return; // stopped, nothing left
+      RowBatch batch = std::move(b.queue.front());
+      b.queue.pop_front();
+      b.busy = true;
+      lock.unlock();
+      try {
+        std::size_t at = 0;
+        for (const std::uint32_t n : batch.sizes) {
+          format_row(std::span<const double>(batch.values.data() + at, n));
+          at += n;
+          maybe_flush();
+        }
+      } catch (...) {
+        lock.lock();
+        if (!b.error) b.error = std::current_exception();
+        b.queue.clear();
+        lock.unlock();
+      }
+      batch.values.clear();
+      batch.sizes.clear();
+      lock.lock();
+      b.spare.push_back(std::move(batch));
+      b.busy = false;
+      b.to_program.notify_one();
+    }
+  });
+}
+
+// hands the filled batch to the worker, waiting while too many are queued
+void CsvWriter::submit() {
+  Buffer& b = *buf_;
+  std::unique_lock lock(b.m);
+  b.to_program.wait(lock, [&] { return b.error || b.queue.size() < max_queued_batches; });
+  if (b.error) std::rethrow_exception(b.error);
+  b.queue.push_back(std::move(b.batch));
+  if (!b.spare.empty()) {
+    b.batch = std::move(b.spare.back());
+    b.spare.pop_back();
+  } else {
+    b.batch = RowBatch{};
+    b.batch.values.reserve(b.queue.back().values.size());
+    b.batch.sizes.reserve(batch_rows);
+  }
+  lock.unlock();
+  b.to_worker.notify_one();
+}
+
+// waits until every row handed over is formatted (and rethrows the worker's error)
+void CsvWriter::drain() {
+  Buffer& b = *buf_;
+  if (!b.worker.joinable()) return;
+  if (!b.batch.sizes.empty()) submit();
+  std::unique_lock lock(b.m);
+  b.to_program.wait(lock, [&] { return b.error || (b.queue.empty() && !b.busy); });
+  if (b.error) std::rethrow_exception(b.error);
 }
 
 // stream once the held output is large (or always, for interactive pipes)
@@ -158,6 +275,15 @@ void CsvWriter::write_out() {
 }
 
 void CsvWriter::finish() {
+  drain();
+  if (buf_->worker.joinable()) {
+    {
+      const std::lock_guard lock(buf_->m);
+      buf_->stop = true;
+    }
+    buf_->to_worker.notify_one();
+    buf_->worker.join();
+  }
   write_out();
   out_.flush();
   if (!out_) fail_io("cannot write the output");

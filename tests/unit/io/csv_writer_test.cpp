@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -61,6 +63,74 @@ TEST_CASE("writer: a run that throws before finish leaves nothing") {
     CsvWriter w(out);
     w.header({"a"});
     w.row({1.0});
+  }
+  CHECK(out.str().empty());
+}
+
+namespace {
+// a stream that accepts `room` bytes and then fails, like a full disk or a closed pipe
+struct FailingBuf : std::streambuf {
+  std::size_t room;
+  explicit FailingBuf(std::size_t n) : room(n) {}
+  std::streamsize xsputn(const char*, std::streamsize n) override {
+    if (static_cast<std::size_t>(n) > room) return 0;
+    room -= static_cast<std::size_t>(n);
+    return n;
+  }
+  int_type overflow(int_type c) override { return room-- > 0 ? c : traits_type::eof(); }
+};
+} // namespace
+
+TEST_CASE("writer: a large table (formatted on a second thread) gives the bytes of a small one, in order") {
+  std::mt19937_64 rng(rig::test::seed());
+  std::normal_distribution<double> normal;
+  const std::size_t rows = 30000; // past the thread's start and many batches
+  std::vector<std::array<double, 3>> data(rows);
+  for (auto& r : data) r = {normal(rng), normal(rng) * 1e-7, std::round(normal(rng) * 100)};
+  auto write = [&](CsvWriter::Options options) {
+    std::ostringstream out;
+    CsvWriter w(out, options);
+    w.header({"a", "b", "c"});
+    for (std::size_t i = 0; i < rows; ++i) {
+      if (i == 20000) w.comment("half way"); // a comment among threaded rows stays where it was written
+      w.row(data[i]);
+    }
+    CHECK(w.rows_written() == rows);
+    w.finish();
+    return out.str();
+  };
+  // flush_each_row never uses the thread: its text is the row-by-row reference
+  const std::string reference = write(CsvWriter::Options{.flush_each_row = true});
+  CHECK(write(CsvWriter::Options{}) == reference);
+  CHECK(write(CsvWriter::Options{.hold_bytes = 1000}) == reference); // streaming from the thread
+  const std::size_t at = reference.find("# half way\n");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::count(reference.begin(), reference.begin() + static_cast<std::ptrdiff_t>(at), '\n') == 20001);
+}
+
+TEST_CASE("writer: a write that fails on the formatting thread is an I/O error in the program") {
+  FailingBuf buf(100000);
+  std::ostream out(&buf);
+  auto run = [&] {
+    CsvWriter w(out, CsvWriter::Options{.hold_bytes = 4096});
+    w.header({"a", "b"});
+    for (int i = 0; i < 200000; ++i) w.row({i * 0.1, i * 1e-3});
+    w.finish();
+  };
+  try {
+    run();
+    FAIL("expected an I/O error");
+  } catch (const rig::Error& e) {
+    CHECK(e.code() == rig::Exit::io);
+  }
+}
+
+TEST_CASE("writer: a large table abandoned before finish leaves nothing (held) and stops its thread") {
+  std::ostringstream out;
+  {
+    CsvWriter w(out);
+    w.header({"a"});
+    for (int i = 0; i < 50000; ++i) w.row({i * 0.5});
   }
   CHECK(out.str().empty());
 }

@@ -77,6 +77,8 @@ class CsvReader {
 //! Writes a CSV table; numbers as the shortest text that reads back to the same double, or
 //! with `precision` significant digits. Output is held in memory until `hold_bytes` have
 //! collected or finish() is called, so a run that fails early leaves nothing on its output.
+//! A large table is formatted by a second thread while the program computes the next rows
+//! (the same bytes either way); one writer is used from one thread.
 class CsvWriter {
  public:
   struct Options {
@@ -104,8 +106,12 @@ class CsvWriter {
 
  private:
   struct Buffer;
+  void format_row(std::span<const double> values);
   void maybe_flush();
   void write_out();
+  void start_worker();
+  void submit();
+  void drain();
   std::ostream& out_;
   Options options_;
   std::unique_ptr<Buffer> buf_;
