@@ -30,6 +30,15 @@ AirsatPlant::AirsatPlant(const AirsatModel& model, const Surface& surface, const
     dir_y_[j] = base[j][0] * sa + base[j][1] * ca;
     scale_[j] = m_.nozzles_per_valve * (1.0 + errors_.asymmetry[j]);
   }
+  // constants of derivative(), which runs about a million times a simulated 100 s
+  inv_mass_ = 1.0 / m_.mass_kg;
+  inv_inertia_ = 1.0 / m_.inertia_kgm2;
+  inv_wheel_inertia_ = 1.0 / m_.wheel_inertia_kgm2();
+  inv_inductance_ = 1.0 / m_.inductance_H;
+  tank_Pa_per_kg_ = m_.gas_constant * m_.gas_temperature_K / m_.tank_volume_m3;
+  bearing_per_Pa_ = 1.0 / std::max(1.0, m_.bearing_regulator_Pa - m_.ambient_pressure_Pa);
+  const auto& G = surface_.slope_gradient_per_m;
+  tilted_ = surface_.slope[0] != 0 || surface_.slope[1] != 0 || G[0][0] != 0 || G[0][1] != 0 || G[1][0] != 0 || G[1][1] != 0;
 }
 
 const NozzleFlow& AirsatPlant::flow_at(double p) const {
@@ -70,7 +79,7 @@ double AirsatPlant::driver_voltage(const AirsatState& s, const DriverInput& d, b
 
 void AirsatPlant::derivative(const AirsatState& s, const AirsatInput& u, AirsatState& ds, AirsatOutputs* out) const {
   // tank (isothermal) and the thrusters' regulator: it passes the tank pressure once below its set point
-  const double tank = s.gas_kg * m_.gas_constant * m_.gas_temperature_K / m_.tank_volume_m3;
+  const double tank = s.gas_kg * tank_Pa_per_kg_;
   const double supply = std::min(m_.thruster_regulator_Pa, tank);
   const NozzleFlow& nozzle = flow_at(supply);
   // thrust of the open valves in the body frame, then into the world (4.2.3, Figure 4.9)
@@ -89,31 +98,33 @@ void AirsatPlant::derivative(const AirsatState& s, const AirsatInput& u, AirsatS
     fy += sn * fbx + c * fby;
   }
   // a tilted surface pushes down its slope: F = -m g grad h
-  const auto& G = surface_.slope_gradient_per_m;
-  const double sx = surface_.slope[0] + G[0][0] * s.x + G[0][1] * s.y;
-  const double sy = surface_.slope[1] + G[1][0] * s.x + G[1][1] * s.y;
-  fx -= m_.mass_kg * m_.gravity_m_s2 * sx;
-  fy -= m_.mass_kg * m_.gravity_m_s2 * sy;
+  if (tilted_) {
+    const auto& G = surface_.slope_gradient_per_m;
+    const double sx = surface_.slope[0] + G[0][0] * s.x + G[0][1] * s.y;
+    const double sy = surface_.slope[1] + G[1][0] * s.x + G[1][1] * s.y;
+    fx -= m_.mass_kg * m_.gravity_m_s2 * sx;
+    fy -= m_.mass_kg * m_.gravity_m_s2 * sy;
+  }
   // the bearings use gas while the tank can feed their regulator
-  if (tank > m_.ambient_pressure_Pa) flow += m_.bearing_flow_kg_s * std::min(1.0, (tank - m_.ambient_pressure_Pa) / std::max(1.0, m_.bearing_regulator_Pa - m_.ambient_pressure_Pa));
+  if (tank > m_.ambient_pressure_Pa) flow += m_.bearing_flow_kg_s * std::min(1.0, (tank - m_.ambient_pressure_Pa) * bearing_per_Pa_);
   if (s.gas_kg <= 0) flow = 0;
 
   // motor (eq. 4.2.2): V = R i + L di/dt + ke w, C_m = kc i, (I_r + I_m) dw_abs/dt = C_m - Gamma w
   bool limited = false;
   const double v = driver_voltage(s, u.driver, &limited);
-  const double di = u.driver.enabled ? (v - m_.resistance_ohm * s.current_A - m_.ke_V_per_rad_s * s.wheel_rad_s) / m_.inductance_H
+  const double di = u.driver.enabled ? (v - m_.resistance_ohm * s.current_A - m_.ke_V_per_rad_s * s.wheel_rad_s) * inv_inductance_
                                      : 0.0;
   const double torque_motor = m_.kc_Nm_per_A * s.current_A;
   const double torque_wheel = torque_motor - m_.friction_Nm_per_rad_s * s.wheel_rad_s;
   // the body feels the reaction: I_b dw/dt = -C_w + disturbances
-  const double domega = (-torque_wheel + u.torque_ext_Nm - surface_.drag_Nm_per_rad_s * s.omega) / m_.inertia_kgm2;
-  const double dwheel_abs = torque_wheel / m_.wheel_inertia_kgm2();
+  const double domega = (-torque_wheel + u.torque_ext_Nm - surface_.drag_Nm_per_rad_s * s.omega) * inv_inertia_;
+  const double dwheel_abs = torque_wheel * inv_wheel_inertia_;
 
   ds.x = s.vx;
   ds.y = s.vy;
   ds.theta = s.omega;
-  ds.vx = fx / m_.mass_kg;
-  ds.vy = fy / m_.mass_kg;
+  ds.vx = fx * inv_mass_;
+  ds.vy = fy * inv_mass_;
   ds.omega = domega;
   ds.wheel_rad_s = dwheel_abs - domega;
   ds.current_A = di;

@@ -81,6 +81,9 @@ class AirsatPlant {
   ThrusterErrors errors_;
   NozzleGas gas_;
   double max_substep_s_;
+  double inv_mass_ = 0, inv_inertia_ = 0, inv_wheel_inertia_ = 0, inv_inductance_ = 0;
+  double tank_Pa_per_kg_ = 0, bearing_per_Pa_ = 0;
+  bool tilted_ = false;
   std::array<double, 4> dir_x_{}, dir_y_{}, scale_{};
   mutable double cached_p_ = -1;
   mutable NozzleFlow cached_flow_;
