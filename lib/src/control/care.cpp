@@ -18,6 +18,7 @@
 #include "rig/control/lti.hpp"
 #include "rig/control/lyapunov.hpp"
 #include "rig/control/riccati.hpp"
+#include "reduced.hpp"
 #include "residual.hpp"
 
 namespace rig::control {
@@ -131,13 +132,10 @@ RiccatiSolution care(RiccatiProblem p, const Where& where) {
   const Eigen::Index n = p.A.rows();
 
   // remove the cross term: A_r = A - B R^-1 N', Q_r = Q - N R^-1 N', G = B R^-1 B'
-  const Eigen::LLT<MatrixXd> llt(p.R);
-  const MatrixXd LiBt = llt.matrixL().solve(p.B.transpose());
-  const MatrixXd LiNt = llt.matrixL().solve(p.N.transpose());
-  const MatrixXd Ar = p.A - LiBt.transpose() * LiNt;
-  MatrixXd Qr = p.Q - LiNt.transpose() * LiNt;
-  MatrixXd G = LiBt.transpose() * LiBt;
-  Qr = 0.5 * (Qr + Qr.transpose()).eval();
+  const detail::Reduced red = detail::remove_cross_term(p);
+  const MatrixXd& Ar = red.A;
+  const MatrixXd& Qr = red.Q;
+  const MatrixXd& G = red.G;
 
   // scale X by sigma so that Q and G weigh alike in H = [A, -sG; -Q/s, -A']
   const double gq = G.norm(), qq = Qr.norm();

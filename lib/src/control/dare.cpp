@@ -7,6 +7,7 @@
 // when no eigenvalue lies on the unit circle. Newton steps (each a Stein equation) then polish X.
 // A stable closed loop proves (A, B) stabilizable, so the PBH test runs only to explain a failure.
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -15,6 +16,7 @@
 #include "rig/control/lti.hpp"
 #include "rig/control/lyapunov.hpp"
 #include "rig/control/riccati.hpp"
+#include "reduced.hpp"
 #include "residual.hpp"
 
 namespace rig::control {
@@ -46,13 +48,10 @@ RiccatiSolution dare(RiccatiProblem p, const Where& where) {
   const Eigen::Index n = p.A.rows();
 
   // remove the cross term: A_r = A - B R^-1 N', Q_r = Q - N R^-1 N', G = B R^-1 B'
-  const Eigen::LLT<MatrixXd> llt(p.R);
-  const MatrixXd LiBt = llt.matrixL().solve(p.B.transpose());
-  const MatrixXd LiNt = llt.matrixL().solve(p.N.transpose());
-  MatrixXd Ak = p.A - LiBt.transpose() * LiNt;
-  MatrixXd H = p.Q - LiNt.transpose() * LiNt;
-  MatrixXd G = LiBt.transpose() * LiBt;
-  H = 0.5 * (H + H.transpose()).eval();
+  detail::Reduced red = detail::remove_cross_term(p);
+  MatrixXd Ak = std::move(red.A);
+  MatrixXd H = std::move(red.Q);
+  MatrixXd G = std::move(red.G);
 
   // doubling: W = I + G H; A <- A W^-1 A; G <- G + A W^-1 G A'; H <- H + A' H W^-1 A
   RiccatiSolution sol;

@@ -146,39 +146,32 @@ Gains design_gains(const Design& d) {
   const std::string kind = lqi ? "lqi" : "lqr";
   const Where where{d.source};
   require_semidefinite_cost(d.Q, d.R, d.N, where);
+  // the problem solved, kept in the gains: the (augmented) pair and the weights
+  const auto solve = [&](const Augmented& plant, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, const Eigen::MatrixXd& N,
+                         bool discrete, const std::string& method) {
+    g.A = plant.A;
+    g.B = plant.B;
+    g.Q = Q;
+    g.R = R;
+    g.N = N;
+    const RiccatiProblem problem{g.A, g.B, g.Q, g.R, g.N};
+    g.solution = discrete ? dare(problem, where) : care(problem, where);
+    g.method = kind + method;
+  };
   if (!d.dt_s) {
-    const Augmented aug = lqi ? integral_augment(m.A, m.B, d.C_integrated) : Augmented{m.A, m.B};
-    g.A = aug.A;
-    g.B = aug.B;
-    g.Q = d.Q;
-    g.R = d.R;
-    g.N = d.N;
-    g.solution = care(RiccatiProblem{g.A, g.B, g.Q, g.R, g.N}, where);
-    g.method = kind + "-continuous";
+    solve(lqi ? integral_augment(m.A, m.B, d.C_integrated) : Augmented{m.A, m.B}, d.Q, d.R, d.N, false, "-continuous");
   } else if (d.discretization == "zoh") {
     // ZOH of the plant, the integrator z[k+1] = z[k] + dt (r - y[k]), weights as given
     const Augmented aug = lqi ? integral_augment(m.A, m.B, d.C_integrated, *d.dt_s) : [&] {
       const Discretized z = c2d_zoh(m.A, m.B, *d.dt_s);
       return Augmented{z.Ad, z.Bd};
     }();
-    g.A = aug.A;
-    g.B = aug.B;
-    g.Q = d.Q;
-    g.R = d.R;
-    g.N = d.N;
-    g.solution = dare(RiccatiProblem{g.A, g.B, g.Q, g.R, g.N}, where);
-    g.method = kind + "-discrete-zoh";
+    solve(aug, d.Q, d.R, d.N, true, "-discrete-zoh");
   } else {
     // lqrd: the continuous (augmented) plant and cost, both sampled by ZOH (Van Loan)
     const Augmented aug = lqi ? integral_augment(m.A, m.B, d.C_integrated) : Augmented{m.A, m.B};
     const DiscreteCost c = discretize_cost(aug.A, aug.B, d.Q, d.R, d.N, *d.dt_s);
-    g.A = c.Ad;
-    g.B = c.Bd;
-    g.Q = c.Qd;
-    g.R = c.Rd;
-    g.N = c.Nd;
-    g.solution = dare(RiccatiProblem{g.A, g.B, g.Q, g.R, g.N}, where);
-    g.method = kind + "-lqrd";
+    solve(Augmented{c.Ad, c.Bd}, c.Qd, c.Rd, c.Nd, true, "-lqrd");
   }
   g.K_state = g.solution.K.leftCols(n);
   g.K_integral = d.integral_scale * g.solution.K.rightCols(p);

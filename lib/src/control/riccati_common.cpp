@@ -1,4 +1,5 @@
-// What CARE and DARE share: checking the problem, the residuals, sorted eigenvalues.
+// What CARE and DARE share: checking the problem, removing the cross term, the residuals,
+// sorted eigenvalues.
 #include <algorithm>
 #include <cmath>
 
@@ -7,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "rig/control/riccati.hpp"
+#include "reduced.hpp"
 #include "residual.hpp"
 
 namespace rig::control {
@@ -74,6 +76,19 @@ Eigen::MatrixXd care_residual(const RiccatiProblem& p, const Eigen::MatrixXd& X)
 Eigen::MatrixXd dare_residual(const RiccatiProblem& p, const Eigen::MatrixXd& X) {
   return detail::dare_residual_ext(p, X).matrix;
 }
+
+namespace detail {
+
+Reduced remove_cross_term(const RiccatiProblem& p) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(p.R);
+  const Eigen::MatrixXd LiBt = llt.matrixL().solve(p.B.transpose());
+  const Eigen::MatrixXd LiNt = llt.matrixL().solve(p.N.transpose());
+  Reduced r{p.A - LiBt.transpose() * LiNt, p.Q - LiNt.transpose() * LiNt, LiBt.transpose() * LiBt};
+  r.Q = 0.5 * (r.Q + r.Q.transpose()).eval();
+  return r;
+}
+
+} // namespace detail
 
 Eigen::VectorXcd sorted_eigenvalues(const Eigen::MatrixXd& M) {
   Eigen::VectorXcd e = Eigen::EigenSolver<Eigen::MatrixXd>(M, false).eigenvalues();
