@@ -39,18 +39,23 @@ TEST_CASE("thesis sine case (4.2.5): position error under 5 mm, motor under 12 V
 
 TEST_CASE("halving the physics step changes the sine trajectory by less than 1e-6 m") {
   const std::string ref = rig::test::thesis_sine_ref();
-  rig::sim::RunOptions a, b;
-  a.dt_s = 1e-3;
-  b.dt_s = 5e-4;
-  const auto ra = run_sim(rig::test::thesis_gains(), ref, rig::sim::Scenario{}, a);
-  const auto rb = run_sim(rig::test::thesis_gains(), ref, rig::sim::Scenario{}, b);
-  REQUIRE(ra.log.rows() == rb.log.rows());
-  double worst = 0;
-  for (std::size_t i = 0; i < ra.log.rows(); ++i)
-    worst = std::max(worst, std::hypot(ra.col("x")[i] - rb.col("x")[i], ra.col("y")[i] - rb.col("y")[i]));
-  CHECK(worst < 1e-6);
-  // and the two runs did differ in their integration (not the same numbers by construction)
-  CHECK(worst > 0);
+  // 1 ms vs 0.5 ms share most RK4 substeps (the motor's L/R bound makes both 0.5 ms where no PWM
+  // edge splits a step); 0.25 vs 0.125 ms share none, so the second pair is the honest one
+  for (const double dt : {1e-3, 2.5e-4}) {
+    CAPTURE(dt);
+    rig::sim::RunOptions a, b;
+    a.dt_s = dt;
+    b.dt_s = dt / 2;
+    const auto ra = run_sim(rig::test::thesis_gains(), ref, rig::sim::Scenario{}, a);
+    const auto rb = run_sim(rig::test::thesis_gains(), ref, rig::sim::Scenario{}, b);
+    REQUIRE(ra.log.rows() == rb.log.rows());
+    double worst = 0;
+    for (std::size_t i = 0; i < ra.log.rows(); ++i)
+      worst = std::max(worst, std::hypot(ra.col("x")[i] - rb.col("x")[i], ra.col("y")[i] - rb.col("y")[i]));
+    CHECK(worst < 1e-6);
+    // and the two runs did differ in their integration (not the same numbers by construction)
+    CHECK(worst > 0);
+  }
 }
 
 TEST_CASE("30-degree rotation (7.2.1, Table 7.1 gains, the thesis's model driver): within 1 degree") {
