@@ -1,16 +1,16 @@
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdlib>
 #include <deque>
 #include <exception>
-#include <mutex>
-#include <thread>
-#include <vector>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <ostream>
+#include <thread>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -58,13 +58,13 @@ struct HugePageAllocator {
   bool operator==(const HugePageAllocator&) const { return true; }
 };
 
-} // namespace
-
 // Rows handed to the formatting thread: their numbers, one after another, and each row's size.
 struct RowBatch {
   std::vector<double> values;
   std::vector<std::uint32_t> sizes;
 };
+
+} // namespace
 
 // The text (held, then streamed) and, on a large table, a second thread that formats rows while
 // the program computes the next ones: formatting the numbers is most of the work of a table
