@@ -42,9 +42,9 @@ void eliminate(double* z, const double* f, Eigen::Index n, Eigen::Index k) {
   }
 }
 
-// Z <- Z^-1 in place by Gauss-Jordan elimination with partial pivoting (n^3 multiply-adds,
-// a third fewer than LU then inverse, in contiguous column loops); `logdet`, if given, gets
-// log|det Z|. False if a pivot is zero.
+// Z <- Z^-1 in place by Gauss-Jordan elimination with partial pivoting: n^3 multiply-adds (a
+// quarter fewer than an LU followed by two triangular solves against I), in contiguous column
+// loops, no heap. `logdet`, if given, gets log|det Z|. False if a pivot is zero (or NaN).
 template <class Mat>
 bool invert_in_place(Mat& Z, double* logdet) {
   const Eigen::Index n = Z.rows();
@@ -98,7 +98,7 @@ bool matrix_sign(Mat& Z, int& iterations) {
   Mat inverse(n2, n2);
   for (iterations = 1; iterations <= 100; ++iterations) {
     inverse = Z;
-    // |det Z|^(1/2n), from the pivots' logs to stay in range
+    // c = |det Z|^(1/2n), from the pivots as mantissa and exponent to stay in range
     double logdet = 0.0;
     if (!invert_in_place(inverse, scale ? &logdet : nullptr)) return false; // singular: an eigenvalue at zero
     const double c = scale ? std::exp(logdet / static_cast<double>(n2)) : 1.0;
