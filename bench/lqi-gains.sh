@@ -4,7 +4,7 @@
 # 1. in-process median of one design (CARE solve, gain, closed-loop poles):
 #    bench-lqi-design vs scipy.linalg.solve_continuous_are (+ K, eigvals) vs Octave lqr
 # 2. whole program run (hyperfine): lqi-gains design airsat-lqi vs python3 + scipy vs octave-cli;
-#    rig-startup (lqi-gains --help) is the cost of starting the process and loading librig
+#    rig-startup (lqi-gains --help) is the cost of starting the process (librig is linked in statically)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 build=$(cd "${1:-../build}" && pwd)

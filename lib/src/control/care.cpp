@@ -30,7 +30,7 @@ using Eigen::MatrixXd;
 // one Gauss-Jordan step on the n x n column-major z: every row loses f(i) times row k. Cloned
 // for AVX2 where the CPU has it (no FMA: the products round as in the baseline build, so the
 // results are the same bytes on every x86-64)
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RIG_SANITIZE)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #endif
 void eliminate(double* z, const double* f, Eigen::Index n, Eigen::Index k) {
