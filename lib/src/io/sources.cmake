@@ -5,4 +5,5 @@ target_sources(rig PRIVATE
   src/io/csv_writer.cpp
   src/io/table.cpp
   src/io/json.cpp
-  src/io/cli.cpp)
+  src/io/cli.cpp
+  src/io/flag_checks.cpp)

@@ -1,0 +1,95 @@
+#include "rig/io/flag_checks.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+namespace rig::io {
+
+std::string clip_text(std::string_view text, std::size_t max) {
+  if (text.size() <= max) return std::string(text);
+  return fmt::format("{}... ({} characters)", text.substr(0, max), text.size());
+}
+
+std::string number_for_message(double v) {
+  if (v == std::numeric_limits<double>::max()) return "the largest double";
+  if (v == -std::numeric_limits<double>::max()) return "minus the largest double";
+  return fmt::format("{:.6g}", v);
+}
+
+std::string parse_finite(std::string_view text, double& v) {
+  const std::string s(text);
+  const auto quoted = fmt::format("'{}'", clip_text(text));
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front())) != 0) return quoted + " is not a number";
+  errno = 0;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size()) return quoted + " is not a number";
+  // strtod reads "nan", "inf" and "infinity" too: none is a usable value of a flag
+  if (std::isnan(v) || (std::isinf(v) && errno != ERANGE)) return quoted + " is not a finite number";
+  if (errno == ERANGE && std::abs(v) > 1.0) return quoted + " is out of the range of a double";
+  if (errno == ERANGE) v = 0.0 * v; // an underflow reads as a signed zero, as CLI11 will convert it
+  return {};
+}
+
+CLI::Validator number_check(NumberRange r) {
+  // "expected a number > 0", "expected a number in [0, 1]", "expected a finite number"
+  std::string expected = "a finite number";
+  const bool has_lo = std::isfinite(r.lo), has_hi = std::isfinite(r.hi);
+  if (has_lo && has_hi)
+    expected = fmt::format("a number in {}{}, {}{}", r.lo_open ? '(' : '[', number_for_message(r.lo),
+                           number_for_message(r.hi), r.hi_open ? ')' : ']');
+  else if (has_lo)
+    expected = fmt::format("a number {} {}", r.lo_open ? ">" : ">=", number_for_message(r.lo));
+  else if (has_hi)
+    expected = fmt::format("a number {} {}", r.hi_open ? "<" : "<=", number_for_message(r.hi));
+  return CLI::Validator(
+      [r, expected](std::string& text) -> std::string {
+        double v = 0.0;
+        if (auto why = parse_finite(text, v); !why.empty()) return fmt::format("{}: expected {}", why, expected);
+        const bool below = r.lo_open ? !(v > r.lo) : !(v >= r.lo);
+        const bool above = r.hi_open ? !(v < r.hi) : !(v <= r.hi);
+        if (below || above) return fmt::format("{} is out of range: expected {}", clip_text(text), expected);
+        return {};
+      },
+      "NUMBER", "number_check");
+}
+
+CLI::Validator finite_number() { return number_check({}); }
+CLI::Validator positive_number() { return number_check({.lo = 0.0, .lo_open = true}); }
+CLI::Validator non_negative_number() { return number_check({.lo = 0.0}); }
+CLI::Validator number_between(double lo, double hi) { return number_check({.lo = lo, .hi = hi}); }
+
+CLI::Validator integer_between(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        const auto expected = fmt::format("a whole number in [{}, {}]", lo, hi);
+        std::size_t i = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
+        if (i == text.size() || text.find_first_not_of("0123456789", i) != std::string::npos)
+          return fmt::format("'{}' is not a whole number: expected {}", clip_text(text), expected);
+        errno = 0;
+        const long long v = std::strtoll(text.c_str(), nullptr, 10);
+        if (errno == ERANGE || v < lo || v > hi) return fmt::format("{} is out of range: expected {}", clip_text(text), expected);
+        return {};
+      },
+      "INTEGER", "integer_between");
+}
+
+CLI::Validator c_identifier() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto ok_first = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_'; };
+        const auto ok_rest = [&](char c) { return ok_first(c) || std::isdigit(static_cast<unsigned char>(c)) != 0; };
+        bool ok = text.empty() || ok_first(text.front());
+        for (std::size_t i = 1; ok && i < text.size(); ++i) ok = ok_rest(text[i]);
+        if (!ok)
+          return fmt::format("'{}' is not a C identifier: expected a letter or '_', then letters, digits or '_'",
+                             clip_text(text));
+        return {};
+      },
+      "ID", "c_identifier");
+}
+
+} // namespace rig::io
