@@ -1,4 +1,5 @@
 #include <cstdlib>
+#include <ios>
 #include <iostream>
 #include <unistd.h>
 
@@ -40,6 +41,10 @@ int run_program(std::string_view program, const std::function<int()>& body) {
   } catch (const Error& e) {
     std::cerr << e.diagnostic(program) << '\n';
     return static_cast<int>(e.code());
+  } catch (const std::ios_base::failure& e) {
+    // a read that failed below the stream (EIO, a file that vanished): an I/O error, said plainly
+    std::cerr << fmt::format("{}: cannot read the input: {}\n", program, e.code().message());
+    return static_cast<int>(Exit::io);
   } catch (const std::bad_alloc&) {
     std::cerr << fmt::format("{}: out of memory\n", program);
     return static_cast<int>(Exit::failed);
@@ -72,57 +77,8 @@ std::string provenance(std::string_view program, int argc, char** argv) {
 
 CLI::Option* add_precision_option(CLI::App& app, int& precision) {
   return app.add_option("--precision", precision, "significant digits of numbers (default: shortest text that reads back exactly)")
-      ->check(CLI::Range(1, 17))
+      ->check(integer_between(1, 17))
       ->type_name("N");
-}
-
-Input::Input(const std::string& path) {
-  if (path.empty() || path == "-") {
-    in_ = &std::cin;
-    name_ = "<stdin>";
-    return;
-  }
-  file_ = std::make_unique<std::ifstream>(path, std::ios::binary);
-  if (!*file_) throw Error(Exit::no_input, fmt::format("cannot open '{}': no such file or not readable", path));
-  in_ = file_.get();
-  name_ = path;
-}
-
-Output::Output(const std::string& path) {
-  if (path.empty() || path == "-") {
-    out_ = &std::cout;
-    name_ = "<stdout>";
-    return;
-  }
-  const std::filesystem::path target(path);
-  temp_ = target;
-  temp_ += fmt::format(".tmp{}", ::getpid());
-  file_ = std::make_unique<std::ofstream>(temp_, std::ios::binary | std::ios::trunc);
-  if (!*file_) fail_io(fmt::format("cannot write '{}': the folder does not exist or is not writable", path));
-  out_ = file_.get();
-  name_ = path;
-}
-
-Output::~Output() {
-  if (file_ && !committed_) {
-    file_->close();
-    std::error_code ec;
-    std::filesystem::remove(temp_, ec);
-  }
-}
-
-void Output::commit() {
-  if (!file_) {
-    std::cout.flush();
-    if (!std::cout) fail_io("cannot write the output");
-    return;
-  }
-  file_->close();
-  if (!*file_) fail_io(fmt::format("cannot write '{}'", name_));
-  std::error_code ec;
-  std::filesystem::rename(temp_, name_, ec);
-  if (ec) fail_io(fmt::format("cannot move the output into place at '{}': {}", name_, ec.message()));
-  committed_ = true;
 }
 
 bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }

@@ -1,12 +1,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <istream>
 
 #include <fmt/format.h>
 
 #include "rig/io/csv.hpp"
+#include "rig/io/flag_checks.hpp"
 
 namespace rig::io {
 
@@ -102,16 +104,41 @@ bool CsvReader::read_line(std::string_view& line) {
 void CsvReader::parse_header(std::string_view line) {
   std::size_t start = 0;
   for (;;) {
-    const std::size_t comma = line.find(',', start);
-    const std::string_view raw = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    std::size_t lead = 0;
-    const std::string_view name = trim(raw, lead);
-    const std::size_t col = start + lead + 1;
+    // one name: blanks around it, optionally in double quotes ("" inside stands for ")
+    std::size_t p = start;
+    while (p < line.size() && (line[p] == ' ' || line[p] == '\t')) ++p;
+    const std::size_t col = p + 1;
+    std::string name;
+    std::size_t comma = std::string_view::npos;
+    if (p < line.size() && line[p] == '"') {
+      std::size_t q = p + 1;
+      for (;; ++q) {
+        if (q >= line.size()) fail_data("unterminated quote in the header: expected a closing '\"'", Where{name_, line_, col});
+        if (line[q] != '"') {
+          name += line[q];
+        } else if (q + 1 < line.size() && line[q + 1] == '"') {
+          name += '"';
+          ++q;
+        } else {
+          break;
+        }
+      }
+      std::size_t after = q + 1;
+      while (after < line.size() && (line[after] == ' ' || line[after] == '\t' || line[after] == '\r')) ++after;
+      if (after < line.size() && line[after] != ',')
+        fail_data("unexpected text after a quoted column name: expected ','", Where{name_, line_, after + 1});
+      comma = after < line.size() ? after : std::string_view::npos;
+    } else {
+      comma = line.find(',', start);
+      const std::string_view raw = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+      std::size_t lead = 0;
+      name = trim(raw, lead);
+    }
     if (name.empty())
       fail_data(fmt::format("empty column name in the header (column {})", columns_.size() + 1), Where{name_, line_, col});
     if (std::find(columns_.begin(), columns_.end(), name) != columns_.end())
-      fail_data(fmt::format("column '{}' appears twice in the header", name), Where{name_, line_, col});
-    columns_.emplace_back(name);
+      fail_data(fmt::format("column '{}' appears twice in the header", clip_text(name)), Where{name_, line_, col});
+    columns_.push_back(std::move(name));
     cell_cols_.push_back(col);
     if (comma == std::string_view::npos) break;
     start = comma + 1;
@@ -121,7 +148,7 @@ void CsvReader::parse_header(std::string_view line) {
   const std::string& first = columns_.front();
   const auto r = std::from_chars(first.data(), first.data() + first.size(), probe);
   if (r.ec == std::errc() && r.ptr == first.data() + first.size())
-    fail_data(fmt::format("the first line '{}' looks like numbers: expected a header line of column names", first),
+    fail_data(fmt::format("the first line '{}' looks like numbers: expected a header line of column names", clip_text(first)),
               Where{name_, line_, 1});
   values_.assign(columns_.size(), 0.0);
 }
@@ -129,6 +156,8 @@ void CsvReader::parse_header(std::string_view line) {
 // the next line that is neither blank nor a comment; comments are kept as they pass
 bool CsvReader::read_content_line(std::string_view& line) {
   while (read_line(line)) {
+    // a UTF-8 byte-order mark (as spreadsheets write) is not part of the first name
+    if (line_ == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
     std::size_t lead = 0;
     const std::string_view t = trim(line, lead);
     if (t.empty()) continue;
@@ -155,19 +184,35 @@ void CsvReader::parse_row(std::string_view line) {
     while (p < end && (*p == ' ' || *p == '\t')) ++p;
     cell_cols_[i] = static_cast<std::size_t>(p - line.data()) + 1;
     double v = 0.0;
+    const bool quoted = p < end && *p == '"'; // a number in quotes, as some exporters write
+    if (quoted) ++p;
     if (p + 1 < end && *p == '+' && p[1] != '-') ++p; // from_chars takes no leading '+'
-    const auto r = std::from_chars(p, end, v);
+    auto r = std::from_chars(p, end, v);
+    if (r.ec == std::errc::result_out_of_range) {
+      // from_chars also says so for values that round to 0 or a subnormal: those read as strtod reads them
+      const std::string text(p, r.ptr);
+      v = std::strtod(text.c_str(), nullptr);
+      if (std::isinf(v))
+        fail_data(fmt::format("'{}' in column '{}' is out of the range of a double", clip_text(text), clip_text(columns_[i])),
+                  Where{name_, line_, cell_cols_[i]});
+      r.ec = std::errc();
+    }
     if (r.ec != std::errc()) {
       const char* stop = p;
       while (stop < end && *stop != ',') ++stop;
       std::size_t lead = 0;
       const std::string_view text = trim(std::string_view(cell, static_cast<std::size_t>(stop - cell)), lead);
-      if (text.empty()) fail_data(fmt::format("empty cell in column '{}': expected a number", columns_[i]), Where{name_, line_, cell_cols_[i]});
-      fail_data(fmt::format("'{}' in column '{}' is not a number", text, columns_[i]), Where{name_, line_, cell_cols_[i]});
+      if (text.empty() || text == "\"\"")
+        fail_data(fmt::format("empty cell in column '{}': expected a number", clip_text(columns_[i])), Where{name_, line_, cell_cols_[i]});
+      fail_data(fmt::format("'{}' in column '{}' is not a number", clip_text(text), clip_text(columns_[i])), Where{name_, line_, cell_cols_[i]});
     }
-    if (r.ec == std::errc::result_out_of_range)
-      fail_data(fmt::format("number in column '{}' is out of range", columns_[i]), Where{name_, line_, cell_cols_[i]});
     p = r.ptr;
+    if (quoted) {
+      if (p >= end || *p != '"')
+        fail_data(fmt::format("unterminated quote in column '{}': expected a number and a closing '\"'", clip_text(columns_[i])),
+                  Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
+      ++p;
+    }
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
     if (!options_.allow_nonfinite && !std::isfinite(v))
       fail_data(fmt::format("{} in column '{}': expected a finite number", std::isnan(v) ? "NaN" : "infinity", columns_[i]),
@@ -211,6 +256,12 @@ std::size_t CsvReader::require(std::string_view name) const {
 }
 
 void CsvReader::require_increasing(std::size_t column) { increasing_ = column; }
+
+std::span<const std::string> CsvReader::take_comments() {
+  const std::size_t from = comments_taken_;
+  comments_taken_ = comments_.size();
+  return std::span<const std::string>(comments_).subspan(from);
+}
 
 Where CsvReader::where(std::size_t column) const {
   return Where{name_, line_, column < cell_cols_.size() ? cell_cols_[column] : 0};

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <exception>
@@ -111,6 +112,7 @@ CsvWriter::CsvWriter(std::ostream& out, Options options)
 }
 
 CsvWriter::~CsvWriter() {
+  if (spill_ != nullptr) std::fclose(spill_); // a tmpfile: removed as it closes
   // a run that throws: stop the worker and discard what is queued
   if (buf_->worker.joinable()) {
     {
@@ -137,25 +139,35 @@ void CsvWriter::comments(std::span<const std::string> received, std::string_view
 
 void CsvWriter::header(std::span<const std::string> names) {
   drain();
-  auto out = std::back_inserter(buf_->text);
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i != 0) buf_->text.push_back(',');
-    fmt::format_to(out, "{}", names[i]);
+    append_name(names[i]);
+    if (names[i] == "t") t_column_ = i;
   }
-  fmt::format_to(out, "\n");
+  buf_->text.push_back('\n');
   columns_ = names.size();
 }
 
 void CsvWriter::header(std::initializer_list<std::string_view> names) {
-  drain();
+  const std::vector<std::string> copy(names.begin(), names.end());
+  header(std::span<const std::string>(copy));
+}
+
+// a column name, in double quotes when it holds a comma, a quote or surrounding blanks
+void CsvWriter::append_name(std::string_view name) {
   auto out = std::back_inserter(buf_->text);
-  std::size_t i = 0;
-  for (auto n : names) {
-    if (i++ != 0) buf_->text.push_back(',');
-    fmt::format_to(out, "{}", n);
+  const bool plain = name.find_first_of(",\"\r\n") == std::string_view::npos && !name.empty() &&
+                     name.front() != ' ' && name.back() != ' ' && name.front() != '#';
+  if (plain) {
+    fmt::format_to(out, "{}", name);
+    return;
   }
-  fmt::format_to(out, "\n");
-  columns_ = names.size();
+  buf_->text.push_back('"');
+  for (char c : name) {
+    if (c == '"') buf_->text.push_back('"');
+    buf_->text.push_back(c);
+  }
+  buf_->text.push_back('"');
 }
 
 void CsvWriter::row(std::span<const double> values) {
@@ -189,10 +201,43 @@ void CsvWriter::format_row(std::span<const double> values) {
   } else {
     for (std::size_t i = 0; i < values.size(); ++i) {
       if (i != 0) text.push_back(',');
-      format_number(fmt::appender(text), values[i], options_.precision);
+      if (i == t_column_) format_time(values[i]);
+      else format_number(fmt::appender(text), values[i], options_.precision);
     }
     text.push_back('\n');
   }
+}
+
+// `t` with --precision: at least that many digits, and more where fewer would not keep the
+// printed t strictly above the previous row's printed t, or would move it by half the step from
+// the previous row or more (so that rounding up cannot overtake the next row); the first row,
+// and any row where no such text exists, by the shortest text that reads back exactly
+void CsvWriter::format_time(double t) {
+  char text[max_number_chars + 8];
+  const auto* end = static_cast<const char*>(nullptr);
+  double back = t;
+  if (have_last_t_) {
+    const double half_step = 0.5 * (t - last_t_exact_);
+    for (int digits = options_.precision; digits < 17 && end == nullptr; ++digits) {
+      const auto r = fmt::format_to_n(text, sizeof text - 1, "{:.{}g}", t == 0.0 ? 0.0 : t, digits);
+      *r.out = '\0';
+      back = std::strtod(text, nullptr);
+      if (back > last_t_ && std::abs(back - t) < half_step) end = r.out;
+    }
+  } else {
+    const auto r = fmt::format_to_n(text, sizeof text - 1, "{:.{}g}", t == 0.0 ? 0.0 : t, options_.precision);
+    *r.out = '\0';
+    back = std::strtod(text, nullptr);
+    if (back == t) end = r.out;
+  }
+  if (end == nullptr) {
+    end = write_shortest(text, t);
+    back = t;
+  }
+  last_t_ = back;
+  last_t_exact_ = t;
+  have_last_t_ = true;
+  buf_->text.append(static_cast<const char*>(text), end);
 }
 
 void CsvWriter::start_worker() {
@@ -261,17 +306,40 @@ void CsvWriter::drain() {
 // stream once the held output is large (or always, for interactive pipes)
 void CsvWriter::maybe_flush() {
   const std::size_t limit = streaming_ ? stream_chunk_bytes : options_.hold_bytes;
-  if (options_.flush_each_row || buf_->text.size() >= limit) {
+  if ((options_.flush_each_row && !options_.hold_all) || buf_->text.size() >= limit) {
     streaming_ = true;
     write_out();
-    if (options_.flush_each_row) out_.flush();
+    if (options_.flush_each_row && !options_.hold_all) out_.flush();
   }
 }
 
 void CsvWriter::write_out() {
+  if (options_.hold_all) {
+    if (spill_ == nullptr && (spill_ = std::tmpfile()) == nullptr) fail_io("cannot hold the output: no temporary file");
+    if (std::fwrite(buf_->text.data(), 1, buf_->text.size(), spill_) != buf_->text.size())
+      fail_io("cannot hold the output: the temporary folder is full");
+    buf_->text.clear();
+    return;
+  }
   out_.write(buf_->text.data(), static_cast<std::streamsize>(buf_->text.size()));
   buf_->text.clear();
   if (!out_) fail_io("cannot write the output");
+}
+
+// hold_all: the spilled part of the table, front to back, before what is still in memory
+void CsvWriter::write_spill() {
+  if (spill_ == nullptr) return;
+  if (std::fflush(spill_) != 0 || std::fseek(spill_, 0, SEEK_SET) != 0) fail_io("cannot read back the held output");
+  std::vector<char> chunk(stream_chunk_bytes);
+  for (;;) {
+    const std::size_t n = std::fread(chunk.data(), 1, chunk.size(), spill_);
+    if (n == 0) break;
+    out_.write(chunk.data(), static_cast<std::streamsize>(n));
+    if (!out_) fail_io("cannot write the output");
+  }
+  if (std::ferror(spill_) != 0) fail_io("cannot read back the held output");
+  std::fclose(spill_);
+  spill_ = nullptr;
 }
 
 void CsvWriter::finish() {
@@ -284,6 +352,8 @@ void CsvWriter::finish() {
     buf_->to_worker.notify_one();
     buf_->worker.join();
   }
+  write_spill();
+  options_.hold_all = false;
   write_out();
   out_.flush();
   if (!out_) fail_io("cannot write the output");

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -90,6 +91,34 @@ CLI::Validator c_identifier() {
         return {};
       },
       "ID", "c_identifier");
+}
+
+namespace {
+// why "X,Y" is not a point (empty when it is one)
+std::string point_problem(std::string_view text, std::array<double, 2>& xy) {
+  const auto comma = text.find(',');
+  if (comma == std::string_view::npos || text.find(',', comma + 1) != std::string_view::npos)
+    return fmt::format("'{}' is not a point: expected X,Y (two numbers and one comma)", clip_text(text));
+  for (int k = 0; k < 2; ++k) {
+    const auto part = k == 0 ? text.substr(0, comma) : text.substr(comma + 1);
+    if (auto why = parse_finite(part, xy[static_cast<std::size_t>(k)]); !why.empty())
+      return fmt::format("{} in '{}': expected X,Y of two finite numbers", why, clip_text(text));
+  }
+  return {};
+}
+} // namespace
+
+CLI::Validator point_check() {
+  return CLI::Validator([](std::string& text) -> std::string {
+    std::array<double, 2> xy{};
+    return point_problem(text, xy);
+  }, "X,Y", "point_check");
+}
+
+std::array<double, 2> parse_point(std::string_view text) {
+  std::array<double, 2> xy{};
+  if (auto why = point_problem(text, xy); !why.empty()) throw std::invalid_argument(why);
+  return xy;
 }
 
 } // namespace rig::io

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "rig/io/json.hpp"
+#include "rig/io/files.hpp"
 
 namespace rig::io {
 
@@ -66,9 +67,8 @@ Document read_json(std::istream& in, std::string name) {
 }
 
 Document load_json(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(Exit::no_input, fmt::format("cannot open '{}': no such file or not readable", path));
-  return read_json(in, path);
+  Input in(path);
+  return read_json(in.stream(), in.name());
 }
 
 void require_schema(const Document& doc, std::string_view expected) {

@@ -15,7 +15,7 @@ int solve(const SolveOptions& options, std::istream& in, const std::string& in_n
   if (!(options.hold_speed_mps >= 0)) fail_usage("--hold-speed must be 0 or more");
   const Model model = load_model(options.model);
   io::CsvReader reader(in, in_name);
-  io::CsvWriter writer(out, io::CsvWriter::Options{.precision = options.precision});
+  io::CsvWriter writer(out, io::CsvWriter::Options{.precision = options.precision, .hold_all = options.hold_whole_output});
   if (options.posture)
     return options.inverse ? detail::inverse_posture(model, reader, writer, provenance)
                            : detail::forward_posture(model, reader, writer, provenance);

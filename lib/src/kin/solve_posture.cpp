@@ -16,9 +16,9 @@ int forward_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& wr
     produced.push_back(leg_column(l, "theta2"));
   }
   RowLayout layout(reader, produced);
-  writer.comments(reader.comments(), provenance);
+  writer.comments(reader.take_comments(), provenance);
   writer.header(layout.header());
-  while (reader.next()) {
+  while (next_row(reader, writer)) {
     const Posture posture{reader[iz], reader[iroll], reader[ipitch]};
     std::array<LegJoints, leg_count> joints;
     try {
@@ -46,10 +46,10 @@ int inverse_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& wr
   }
   time_column(reader);
   RowLayout layout(reader, {"z", "roll", "pitch", "residual"});
-  writer.comments(reader.comments(), provenance);
+  writer.comments(reader.take_comments(), provenance);
   writer.header(layout.header());
   std::array<LegJoints, leg_count> joints;
-  while (reader.next()) {
+  while (next_row(reader, writer)) {
     for (std::size_t l = 0; l < leg_count; ++l) joints[l] = {reader[ij[2 * l]], reader[ij[2 * l + 1]]};
     double residual = 0;
     const Posture p = joints_to_posture(model, joints, residual);

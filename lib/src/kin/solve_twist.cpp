@@ -1,5 +1,6 @@
 // kin-solve's twist jobs: body twist -> steering and wheel speeds, and back (odometry).
 #include <array>
+#include <cmath>
 #include <istream>
 #include <ostream>
 
@@ -36,14 +37,22 @@ void print_summary(std::ostream& err, const Model& model, const Counts& c, bool 
 
 int forward_twist(const SolveOptions& options, const Model& model, io::CsvReader& reader, io::CsvWriter& writer,
                   std::ostream& err, std::string_view provenance) {
-  const std::size_t iv = need(reader, "v", "the forward twist (v, vn, omega)");
-  const std::size_t ivn = need(reader, "vn", "the forward twist (v, vn, omega)");
-  const std::size_t iw = need(reader, "omega", "the forward twist (v, vn, omega)");
+  // the body twist (v, vn, omega), or a world-frame trajectory (theta, vx, vy, omega) as
+  // gen-trajectory writes it, rotated into the body frame: v = cos(theta) vx + sin(theta) vy,
+  // vn = -sin(theta) vx + cos(theta) vy
+  const bool world = !reader.find("v") && !reader.find("vn") && reader.find("vx") && reader.find("vy");
+  const char* needed_by = world ? "a world-frame trajectory (theta, vx, vy, omega)"
+                                : "the forward twist (v, vn, omega, or a world-frame theta, vx, vy, omega)";
+  const std::size_t iv = need(reader, world ? "vx" : "v", needed_by);
+  const std::size_t ivn = need(reader, world ? "vy" : "vn", needed_by);
+  const std::size_t iw = need(reader, "omega", needed_by);
+  const std::size_t itheta = world ? need(reader, "theta", needed_by) : 0;
   const auto it = time_column(reader);
   const bool motor = options.units == Units::motor;
 
   // legs' steering and wheel columns, then the flags, then the desaturation scale
   std::vector<std::string> produced;
+  if (world) produced = {"v", "vn"};
   for (int l = 0; l < leg_count; ++l) {
     produced.push_back(leg_column(l, "steer"));
     if (motor) {
@@ -58,17 +67,26 @@ int forward_twist(const SolveOptions& options, const Model& model, io::CsvReader
     for (int l = 0; l < leg_count; ++l) produced.push_back(leg_column(l, "over_rate"));
   produced.emplace_back("scale");
   RowLayout layout(reader, produced);
-  writer.comments(reader.comments(), provenance);
+  writer.comments(reader.take_comments(), provenance);
+  if (world) writer.comment("# kin-solve: read a world-frame trajectory (theta, vx, vy, omega); v, vn are its velocity in the body frame");
   writer.header(layout.header());
 
   const SteerOptions steer_options{options.centre, options.hold_speed_mps};
   SteerState state;
   Counts counts;
-  while (reader.next()) {
-    const Twist twist{reader[iv], reader[ivn], reader[iw]};
+  while (next_row(reader, writer)) {
+    Twist twist{reader[iv], reader[ivn], reader[iw]};
+    if (world) {
+      const double c = std::cos(reader[itheta]), s = std::sin(reader[itheta]);
+      twist = Twist{c * reader[iv] + s * reader[ivn], -s * reader[iv] + c * reader[ivn], reader[iw]};
+    }
     const std::optional<double> t = it ? std::optional<double>(reader[*it]) : std::nullopt;
     const SteerCommand cmd = steer(model, steer_options, state, twist, t);
     double* out = layout.begin_row(reader);
+    if (world) {
+      *out++ = twist.v;
+      *out++ = twist.vn;
+    }
     for (std::size_t l = 0; l < leg_count; ++l) {
       *out++ = cmd.steer_rad[l];
       if (motor) {
@@ -95,7 +113,10 @@ int forward_twist(const SolveOptions& options, const Model& model, io::CsvReader
     writer.row(layout.row());
   }
   writer.finish();
-  if (options.summary) print_summary(err, model, counts, it.has_value());
+  if (options.summary) {
+    if (world) err << "kin-solve: the input is a world-frame trajectory (theta, vx, vy, omega), rotated into the body frame\n";
+    print_summary(err, model, counts, it.has_value());
+  }
   return 0;
 }
 
@@ -114,7 +135,7 @@ int inverse_twist(const SolveOptions& options, const Model& model, io::CsvReader
   std::vector<std::string> produced{"v", "vn", "omega", "residual"};
   if (options.integrate) produced.insert(produced.end(), {"x", "y", "theta"});
   RowLayout layout(reader, produced);
-  writer.comments(reader.comments(), provenance);
+  writer.comments(reader.take_comments(), provenance);
   writer.header(layout.header());
 
   // motor shaft speed -> rim speed
@@ -125,7 +146,7 @@ int inverse_twist(const SolveOptions& options, const Model& model, io::CsvReader
   double last_t = 0;
   bool first = true;
   std::array<double, leg_count> steer{}, wheel{};
-  while (reader.next()) {
+  while (next_row(reader, writer)) {
     for (std::size_t l = 0; l < leg_count; ++l) {
       steer[l] = reader[isteer[l]];
       wheel[l] = reader[iwheel[l]] * to_rim;

@@ -25,6 +25,12 @@ std::optional<std::size_t> time_column(io::CsvReader& reader) {
   return t;
 }
 
+bool next_row(io::CsvReader& reader, io::CsvWriter& writer) {
+  const bool more = reader.next();
+  for (const auto& c : reader.take_comments()) writer.comment(c);
+  return more;
+}
+
 RowLayout::RowLayout(const io::CsvReader& reader, std::vector<std::string> produced) {
   const auto& in = reader.columns();
   for (std::size_t i = 0; i < in.size(); ++i) {

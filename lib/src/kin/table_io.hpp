@@ -15,6 +15,10 @@ std::size_t need(const io::CsvReader& reader, std::string_view name, std::string
 //! The optional time column `t`, checked to increase strictly when present.
 std::optional<std::size_t> time_column(io::CsvReader& reader);
 
+//! The next input row, with the comment lines read before it carried to the output in their
+//! place (and those after the last row at the end); false at the end of the input.
+bool next_row(io::CsvReader& reader, io::CsvWriter& writer);
+
 //! Output layout: the input's columns that the job does not write, in their order, then the
 //! job's own columns. An input column with the name of an output column is replaced.
 class RowLayout {

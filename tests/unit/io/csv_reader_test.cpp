@@ -118,3 +118,69 @@ TEST_CASE("reader: a row is handed out as soon as its line has arrived") {
   CHECK(r[1] == 2.0);
   CHECK_FALSE(r.next());
 }
+
+TEST_CASE("reader: a UTF-8 byte-order mark is not part of the first column's name") {
+  std::istringstream in("\xEF\xBB\xBFt,v\n0,1\n");
+  CsvReader r(in, "in.csv");
+  CHECK(r.columns() == std::vector<std::string>{"t", "v"});
+  // also before a leading comment, and the decreasing t is then seen
+  CHECK(error_of("\xEF\xBB\xBF# made by a spreadsheet\nt,v\n1,0\n0,0\n", true).find("expected it to increase strictly") !=
+        std::string::npos);
+  // only at the very start: a mark later is a bad name character, kept as written
+  std::istringstream later("a,\xEF\xBB\xBF" "b\n1,2\n");
+  CsvReader r2(later, "in.csv");
+  CHECK(r2.columns()[1] == "\xEF\xBB\xBF" "b");
+}
+
+TEST_CASE("reader: quoted column names and quoted numbers") {
+  std::istringstream in("\"t\", \"v, the speed\",\"say \"\"hi\"\"\"\n\"0.5\",2, \"3\" \n");
+  CsvReader r(in, "in.csv");
+  CHECK(r.columns() == std::vector<std::string>{"t", "v, the speed", "say \"hi\""});
+  REQUIRE(r.next());
+  CHECK(r[0] == 0.5);
+  CHECK(r[1] == 2.0);
+  CHECK(r[2] == 3.0);
+  CHECK(error_of("\"t,v\n0\n").find("in.csv:1:1: unterminated quote in the header") != std::string::npos);
+  CHECK(error_of("\"t\"x,v\n0,1\n").find("in.csv:1:4: unexpected text after a quoted column name") != std::string::npos);
+  CHECK(error_of("t,v\n\"0,1\n").find("in.csv:2:3: unterminated quote in column 't'") != std::string::npos);
+  CHECK(error_of("t\n\"\"\n").find("empty cell in column 't'") != std::string::npos);
+}
+
+TEST_CASE("reader: comments after the header are handed out where they stood") {
+  std::istringstream in("# before\nt\n0\n# between\n1\n# after\n");
+  CsvReader r(in, "in.csv");
+  auto first = r.take_comments();
+  REQUIRE(first.size() == 1);
+  CHECK(first[0] == "# before");
+  REQUIRE(r.next());
+  CHECK(r.take_comments().empty());
+  REQUIRE(r.next());
+  auto mid = r.take_comments();
+  REQUIRE(mid.size() == 1);
+  CHECK(mid[0] == "# between");
+  CHECK_FALSE(r.next());
+  auto last = r.take_comments();
+  REQUIRE(last.size() == 1);
+  CHECK(last[0] == "# after");
+  CHECK(r.comments().size() == 3);
+}
+
+TEST_CASE("reader: a number beyond a double is out of range; one below the smallest reads as 0") {
+  CHECK(error_of("t,x\n0,1e400\n") == "prog: in.csv:2:3: '1e400' in column 'x' is out of the range of a double");
+  CHECK(error_of("t,x\n0,-1e400\n").find("'-1e400' in column 'x' is out of the range") != std::string::npos);
+  std::istringstream in("x\n1e-400\n4.9e-324\n");
+  CsvReader r(in, "in.csv");
+  REQUIRE(r.next());
+  CHECK(r[0] == 0.0);
+  REQUIRE(r.next());
+  CHECK(r[0] == 4.9e-324);
+}
+
+TEST_CASE("reader: a huge cell or name is clipped in the message") {
+  const std::string cell(1 << 20, 'z');
+  const auto message = error_of("t,x\n0," + cell + "\n");
+  CHECK(message.size() < 160);
+  CHECK(message.find("(1048576 characters)") != std::string::npos);
+  const auto twice = error_of(cell + "," + cell + "\n0,1\n");
+  CHECK(twice.size() < 160);
+}

@@ -134,3 +134,62 @@ TEST_CASE("writer: a large table abandoned before finish leaves nothing (held) a
   }
   CHECK(out.str().empty());
 }
+
+TEST_CASE("writer: with --precision, t keeps the digits that keep it strictly increasing") {
+  std::ostringstream out;
+  CsvWriter w(out, CsvWriter::Options{.precision = 3});
+  w.header({"t", "x"});
+  for (int k = 0; k <= 2002; ++k) w.row({k * 0.05, 1.0 / 3.0});
+  w.finish();
+  // read back: t strictly increasing at every row, the other columns at 3 digits
+  std::istringstream in(out.str());
+  CsvReader r(in, "out.csv");
+  r.require_increasing(0);
+  std::size_t rows = 0;
+  while (r.next()) {
+    CHECK(r[1] == 0.333);
+    ++rows;
+  }
+  CHECK(rows == 2003);
+  // where 3 digits suffice they are all there is
+  CHECK(out.str().find("\n0.05,0.333\n") != std::string::npos);
+  CHECK(out.str().find("\n100,0.333\n100.05,0.333\n100.1,0.333\n") != std::string::npos);
+}
+
+TEST_CASE("writer: hold_all keeps even a table larger than hold_bytes off the output until finish") {
+  std::ostringstream out;
+  std::string whole;
+  {
+    CsvWriter w(out, CsvWriter::Options{.hold_bytes = 4096, .hold_all = true});
+    w.header({"t", "x"});
+    for (int k = 0; k < 20000; ++k) w.row({k * 0.01, std::sin(k * 0.01)});
+    CHECK(out.str().empty());
+  } // abandoned, as a run that throws: nothing was written
+  CHECK(out.str().empty());
+  {
+    std::ostringstream plain;
+    CsvWriter w(plain, CsvWriter::Options{.hold_bytes = 4096});
+    w.header({"t", "x"});
+    for (int k = 0; k < 20000; ++k) w.row({k * 0.01, std::sin(k * 0.01)});
+    CHECK_FALSE(plain.str().empty()); // streaming began
+    w.finish();
+    whole = plain.str();
+  }
+  CsvWriter w(out, CsvWriter::Options{.hold_bytes = 4096, .hold_all = true});
+  w.header({"t", "x"});
+  for (int k = 0; k < 20000; ++k) w.row({k * 0.01, std::sin(k * 0.01)});
+  w.finish();
+  CHECK(out.str() == whole);
+}
+
+TEST_CASE("writer: a name with a comma or a quote is quoted, and reads back") {
+  std::ostringstream out;
+  CsvWriter w(out);
+  w.header(std::vector<std::string>{"t", "v, m/s", "say \"hi\""});
+  w.row({0, 1, 2});
+  w.finish();
+  CHECK(out.str() == "t,\"v, m/s\",\"say \"\"hi\"\"\"\n0,1,2\n");
+  std::istringstream in(out.str());
+  CsvReader r(in, "out.csv");
+  CHECK(r.columns() == std::vector<std::string>{"t", "v, m/s", "say \"hi\""});
+}

@@ -12,6 +12,8 @@
 #include <CLI/CLI.hpp>
 
 #include "rig/io/error.hpp"
+#include "rig/io/files.hpp"
+#include "rig/io/flag_checks.hpp"
 
 namespace rig::io {
 
@@ -27,41 +29,6 @@ std::string provenance(std::string_view program, int argc, char** argv);
 
 //! Adds the shared --precision option to an app.
 CLI::Option* add_precision_option(CLI::App& app, int& precision);
-
-//! An input stream from a path, or stdin for "-" or empty.
-class Input {
- public:
-  explicit Input(const std::string& path);
-  std::istream& stream() { return *in_; }
-  [[nodiscard]] const std::string& name() const { return name_; }
-
- private:
-  std::unique_ptr<std::ifstream> file_;
-  std::istream* in_;
-  std::string name_;
-};
-
-//! An output to a path, or stdout for "-" or empty. A file is written beside its target and
-//! renamed into place by commit(), so a run that fails leaves no partial file behind.
-class Output {
- public:
-  explicit Output(const std::string& path);
-  ~Output();
-  Output(const Output&) = delete;
-  Output& operator=(const Output&) = delete;
-  std::ostream& stream() { return *out_; }
-  [[nodiscard]] const std::string& name() const { return name_; }
-  [[nodiscard]] bool is_stdout() const { return file_ == nullptr; }
-  //! Flushes and moves the file into place; an I/O error if either fails.
-  void commit();
-
- private:
-  std::unique_ptr<std::ofstream> file_;
-  std::ostream* out_;
-  std::string name_;
-  std::filesystem::path temp_;
-  bool committed_ = false;
-};
 
 //! True when the stream is a terminal (for progress and previews; never on a pipe).
 bool stdout_is_terminal();

@@ -1,6 +1,7 @@
 #pragma once
 // CSV tables of numbers (DESIGN.md, Data contracts): a header of names, '#' comments, rows.
 #include <cstddef>
+#include <cstdio>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -30,6 +31,10 @@ class CsvReader {
   [[nodiscard]] const std::vector<std::string>& columns() const noexcept { return columns_; }
   //! The '#' lines read so far, each as it was (with its '#').
   [[nodiscard]] const std::vector<std::string>& comments() const noexcept { return comments_; }
+  //! The '#' lines read since the last call (first: those before the header), for a program
+  //! that carries comments through in place: after next(), they come before the current row.
+  //! Valid until the next call of next().
+  std::span<const std::string> take_comments();
   //! Index of a column, if present.
   [[nodiscard]] std::optional<std::size_t> find(std::string_view name) const;
   //! Index of a column, or a data error that names it and lists the columns there are.
@@ -66,6 +71,7 @@ class CsvReader {
   bool carry_in_use_ = false;
   std::vector<std::string> columns_;
   std::vector<std::string> comments_;
+  std::size_t comments_taken_ = 0;
   std::vector<double> values_;
   std::vector<std::size_t> cell_cols_;
   std::size_t line_ = 0;
@@ -77,6 +83,7 @@ class CsvReader {
 //! Writes a CSV table; numbers as the shortest text that reads back to the same double, or
 //! with `precision` significant digits. Output is held in memory until `hold_bytes` have
 //! collected or finish() is called, so a run that fails early leaves nothing on its output.
+//! With `precision`, a column named `t` keeps the digits that keep it strictly increasing.
 //! A large table is formatted by a second thread while the program computes the next rows
 //! (the same bytes either way); one writer is used from one thread.
 class CsvWriter {
@@ -85,6 +92,10 @@ class CsvWriter {
     int precision = 0;                        //!< significant digits; 0 = shortest round trip
     std::size_t hold_bytes = 32u << 20;       //!< held before streaming begins
     bool flush_each_row = false;              //!< for interactive pipes
+    //! Past hold_bytes, keep collecting in a temporary file instead of streaming, so nothing
+    //! reaches the output before finish(): for an input that was whole from the start (a
+    //! regular file), where a failure on its last row must not leave a partial table.
+    bool hold_all = false;
   };
   CsvWriter(std::ostream& out, Options options);
   explicit CsvWriter(std::ostream& out);
@@ -107,16 +118,24 @@ class CsvWriter {
  private:
   struct Buffer;
   void format_row(std::span<const double> values);
+  void format_time(double t);
+  void append_name(std::string_view name);
   void maybe_flush();
   void write_out();
+  void write_spill();
   void start_worker();
   void submit();
   void drain();
   std::ostream& out_;
   Options options_;
   std::unique_ptr<Buffer> buf_;
+  std::FILE* spill_ = nullptr; // hold_all: what was held past hold_bytes
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
+  std::size_t t_column_ = static_cast<std::size_t>(-1);
+  double last_t_ = 0.0;       // the previous row's t as printed
+  double last_t_exact_ = 0.0; // and as it was
+  bool have_last_t_ = false;
   bool streaming_ = false;
 };
 

@@ -2,6 +2,7 @@
 // Checks of a flag's text, run by CLI11 before it converts the value, with short exact messages
 // ("--jmax: 0 is out of range: expected a number > 0"). Every numeric flag of every program
 // takes one, so nan, inf, 1e400, -1 for a count and a 400-digit range never reach the library.
+#include <array>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -35,6 +36,11 @@ CLI::Validator number_between(double lo, double hi);
 CLI::Validator integer_between(long long lo, long long hi);
 //! A C identifier ([A-Za-z_][A-Za-z0-9_]*), for names written into C headers; empty allowed.
 CLI::Validator c_identifier();
+
+//! The text is a point "X,Y" of two finite numbers (one argument: it never takes the next one).
+CLI::Validator point_check();
+//! The two numbers of a text that passed point_check().
+std::array<double, 2> parse_point(std::string_view text);
 
 //! Why `text` is not a finite number (empty when it is one; the value in `v`).
 std::string parse_finite(std::string_view text, double& v);

@@ -22,6 +22,9 @@ struct SolveOptions {
   double hold_speed_mps = 1e-6;      //!< wheels slower than this hold their hip angle
   int precision = 0;                 //!< significant digits; 0 = shortest exact
   bool summary = false;              //!< print counts of flagged rows to the diagnostics stream
+  //! Write nothing before the whole input has passed (for a regular file, whose last row may
+  //! be bad): a failure then leaves the output empty instead of partial.
+  bool hold_whole_output = false;
 };
 
 //! Runs one job over a table; diagnostics of bad input are thrown as rig::Error with the place.
