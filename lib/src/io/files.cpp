@@ -18,9 +18,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // a path that names a file descriptor of this process (/dev/stdout, /dev/fd/N, /proc/self/fd/N):
-// always written in place, since replacing what it points at would cut the descriptor off
+// always written in place, and appended to, since replacing or truncating what it points at
+// would cut the descriptor off or undo the shell's >>
 bool names_a_descriptor(const std::string& path) {
-  return path.rfind("/dev/", 0) == 0 || path.rfind("/proc/", 0) == 0;
+  for (const char* prefix : {"/dev/fd/", "/proc/self/fd/"})
+    if (path.rfind(prefix, 0) == 0) return true;
+  return path == "/dev/stdout" || path == "/dev/stderr";
 }
 
 // the file a chain of symlinks ends at (the link itself when it dangles at the last step)
