@@ -5,29 +5,58 @@
 #include <CLI/CLI.hpp>
 
 #include "rig/io/cli.hpp"
+#include "rig/io/flag_checks.hpp"
 #include "rig/traj/generate.hpp"
 
 namespace {
 
+using rig::io::finite_number;
+using rig::io::non_negative_number;
+using rig::io::positive_number;
+
 // the timing, heading, filter and output flags every shape takes
 void add_common(CLI::App& sub, rig::traj::GenerateOptions& o, std::string& output) {
-  sub.add_option("--vmax", o.limits.v_max, "top speed along the path, m/s")->capture_default_str()->group("Timing");
-  sub.add_option("--amax", o.limits.a_max, "largest acceleration along the path, m/s^2")->capture_default_str()->group("Timing");
-  sub.add_option("--jmax", o.limits.j_max, "largest jerk along the path, m/s^3: an S-curve instead of a trapezoid")->group("Timing");
-  sub.add_option("--v-start", o.limits.v_start, "speed at the start, m/s")->capture_default_str()->group("Timing");
-  sub.add_option("--v-end", o.limits.v_end, "speed at the end of the path, m/s")->capture_default_str()->group("Timing");
-  sub.add_option("--dt", o.period_s, "sample period, s")->capture_default_str()->group("Timing");
+  sub.add_option("--vmax", o.limits.v_max, "top speed along the path, m/s")
+      ->check(positive_number())
+      ->capture_default_str()
+      ->group("Timing");
+  sub.add_option("--amax", o.limits.a_max, "largest acceleration along the path, m/s^2")
+      ->check(positive_number())
+      ->capture_default_str()
+      ->group("Timing");
+  sub.add_option("--jmax", o.limits.j_max, "largest jerk along the path, m/s^3: an S-curve instead of a trapezoid")
+      ->check(positive_number())
+      ->group("Timing");
+  sub.add_option("--v-start", o.limits.v_start, "speed at the start, m/s")
+      ->check(non_negative_number())
+      ->capture_default_str()
+      ->group("Timing");
+  sub.add_option("--v-end", o.limits.v_end, "speed at the end of the path, m/s")
+      ->check(non_negative_number())
+      ->capture_default_str()
+      ->group("Timing");
+  sub.add_option("--dt", o.period_s, "sample period, s")->check(positive_number())->capture_default_str()->group("Timing");
   sub.add_option("--duration", o.duration_s, "total time, s: the end pose is held up to it (default: the motion's end)")
+      ->check(non_negative_number())
       ->group("Timing");
   sub.add_option("--heading", o.heading, "theta along a path: tangent or fixed:RAD")->capture_default_str()->group("Heading");
-  sub.add_option("--omega-max", o.omega_max, "largest heading rate, rad/s")->group("Heading");
-  sub.add_option("--alpha-max", o.alpha_max, "largest heading acceleration, rad/s^2")->group("Heading");
+  sub.add_option("--omega-max", o.omega_max, "largest heading rate, rad/s")->check(positive_number())->group("Heading");
+  sub.add_option("--alpha-max", o.alpha_max, "largest heading acceleration, rad/s^2")->check(positive_number())->group("Heading");
   sub.add_option("--filter-hz", o.filter_hz, "zero-phase 2nd-order Butterworth low-pass of the velocities, cutoff in Hz")
+      ->check(positive_number())
       ->group("Output");
   sub.add_option("--format", o.format, "csv, json (rig.trajectory/1) or header (C, const float arrays)")
+      ->check(CLI::IsMember({"csv", "json", "header"}))
       ->capture_default_str()
       ->group("Output");
-  sub.add_option("--name", o.name, "prefix of the C header's identifiers")->capture_default_str()->group("Output");
+  sub.add_option("--name,--prefix", o.name, "prefix of the C header's identifiers")
+      ->check(rig::io::c_identifier())
+      ->capture_default_str()
+      ->group("Output");
+  sub.add_option("--scalar", o.scalar, "the C header's type: float or double")
+      ->check(CLI::IsMember({"float", "double"}))
+      ->capture_default_str()
+      ->group("Output");
   sub.add_option("-o,--output", output, "output file (default: stdout)")->group("Output");
   rig::io::add_precision_option(sub, o.precision)->group("Output");
 }
@@ -57,34 +86,36 @@ int main(int argc, char** argv) {
     auto* arc = app.add_subcommand("arc", "a circular arc: by three points, or by center, radius and angles");
     arc->add_option("--through", o.through, "three points X,Y X,Y X,Y on the arc, in order")->expected(3);
     arc->add_option("--center", o.center, "center X,Y in m");
-    arc->add_option("--radius", o.radius_m, "radius in m");
-    arc->add_option("--start", o.start_rad, "polar angle of the start point about the center, rad");
-    arc->add_option("--sweep", o.sweep_rad, "angle turned, rad (positive counter-clockwise)");
+    arc->add_option("--radius", o.radius_m, "radius in m")->check(positive_number());
+    arc->add_option("--start", o.start_rad, "polar angle of the start point about the center, rad")->check(finite_number());
+    arc->add_option("--sweep", o.sweep_rad, "angle turned, rad (positive counter-clockwise)")->check(finite_number());
 
     auto* poly = app.add_subcommand("polyline", "straight legs through waypoints, corners blended by arcs");
     poly->add_option("--points", o.points, "waypoints X,Y X,Y ... (default: a CSV with columns x,y on stdin)");
-    poly->add_option("--radius", o.blend_radius_m, "corner blend radius in m (0: stop at each corner)")->capture_default_str();
+    poly->add_option("--radius", o.blend_radius_m, "corner blend radius in m (0: stop at each corner)")
+      ->check(non_negative_number())
+      ->capture_default_str();
     poly->add_option("file", o.input, "waypoint CSV (x,y columns); - for stdin")->capture_default_str();
 
     auto* sine = app.add_subcommand("sine", "the thesis's sine: x = a1*tau, y = a2*cos(omega*tau) - a2, tau in [0, t-end]");
-    sine->add_option("--a1", o.a1, "x scale, m per unit of tau")->capture_default_str();
-    sine->add_option("--a2", o.a2, "amplitude, m (default 0.5)");
-    sine->add_option("--omega", o.omega, "angular rate of the cosine per unit of tau")->capture_default_str();
-    sine->add_option("--t-end", o.t_end, "end of tau")->capture_default_str();
+    sine->add_option("--a1", o.a1, "x scale, m per unit of tau")->check(finite_number())->capture_default_str();
+    sine->add_option("--a2", o.a2, "amplitude, m (default 0.5)")->check(finite_number());
+    sine->add_option("--omega", o.omega, "angular rate of the cosine per unit of tau")->check(finite_number())->capture_default_str();
+    sine->add_option("--t-end", o.t_end, "end of tau")->check(positive_number())->capture_default_str();
 
     auto* parabola = app.add_subcommand("parabola", "the thesis's parabola: x = a1*tau, y = a2^2*tau^2, tau in [0, t-end]");
-    parabola->add_option("--a1", o.a1, "x scale, m per unit of tau")->capture_default_str();
-    parabola->add_option("--a2", o.a2, "y scale (squared), default 0.03");
-    parabola->add_option("--t-end", o.t_end, "end of tau")->capture_default_str();
+    parabola->add_option("--a1", o.a1, "x scale, m per unit of tau")->check(finite_number())->capture_default_str();
+    parabola->add_option("--a2", o.a2, "y scale (squared), default 0.03")->check(finite_number());
+    parabola->add_option("--t-end", o.t_end, "end of tau")->check(positive_number())->capture_default_str();
 
     auto* rotate = app.add_subcommand("rotate", "a turn in place by a trapezoid in --omega-max and --alpha-max");
-    rotate->add_option("--angle", o.angle_rad, "angle to turn, rad (positive counter-clockwise)")->required();
+    rotate->add_option("--angle", o.angle_rad, "angle to turn, rad (positive counter-clockwise)")->check(finite_number())->required();
     rotate->add_option("--at", o.at, "position X,Y in m")->capture_default_str();
-    rotate->add_option("--theta", o.theta0_rad, "heading at the start, rad")->capture_default_str();
+    rotate->add_option("--theta", o.theta0_rad, "heading at the start, rad")->check(finite_number())->capture_default_str();
 
     auto* hold = app.add_subcommand("hold", "stay put for --duration");
     hold->add_option("--at", o.at, "position X,Y in m")->capture_default_str();
-    hold->add_option("--theta", o.theta0_rad, "heading, rad")->capture_default_str();
+    hold->add_option("--theta", o.theta0_rad, "heading, rad")->check(finite_number())->capture_default_str();
 
     for (auto* sub : {line, arc, poly, sine, parabola, rotate, hold}) add_common(*sub, o, output);
     rig::io::parse(app, argc, argv);

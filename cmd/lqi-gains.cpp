@@ -3,6 +3,7 @@
 
 #include "rig/control/commands.hpp"
 #include "rig/io/cli.hpp"
+#include "rig/io/flag_checks.hpp"
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -28,11 +29,18 @@ exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing 
     d->add_option("document", design.document, "design document, path or name in share/rig (e.g. airsat-lqi)")->type_name("DESIGN");
     d->add_option("--plant", design.plant, "the plant, a name in share/rig or a model file; alone: its default design")
         ->type_name("NAME");
-    d->add_option("--dt", design.dt_s, "sample period in s for a discrete design (0: continuous)")->type_name("S");
-    d->add_option("--integral-scale", design.integral_scale, "multiply K_integral by K after the solve (default 1)")
-        ->type_name("K");
+    d->add_option("--dt", design.dt_s, "sample period in s for a discrete design (0: continuous)")
+        ->type_name("S")
+        ->check(rig::io::non_negative_number());
+    d->add_option("--integral-scale", design.integral_scale, "multiply K_integral by K > 0 after the solve (default 1)")
+        ->type_name("K")
+        ->check(rig::io::positive_number());
     d->add_option("--format", design.format, "json (rig.gains/1) or header (C)")->check(CLI::IsMember({"json", "header"}));
-    d->add_option("--prefix", design.prefix, "C identifier prefix for --format header (default PLANT_)")->type_name("ID");
+    d->add_option("--prefix,--name", design.prefix, "C identifier prefix for --format header (default: PLANT)")
+        ->type_name("ID")
+        ->check(rig::io::c_identifier());
+    d->add_option("--scalar", design.scalar, "the header's type: float (default) or double")
+        ->check(CLI::IsMember({"float", "double"}));
     d->add_option("-o,--output", design.output, "output file (default stdout)")->type_name("FILE");
 
     auto* c = app.add_subcommand("care", "solve A'X + XA - (XB+N) R^-1 (B'X+N') + Q = 0 (rig.riccati/1 in)");
@@ -43,7 +51,7 @@ exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing 
     q->add_option("-o,--output", dare.output, "output file (default stdout)")->type_name("FILE");
     auto* z = app.add_subcommand("c2d", "ZOH discretization of a rig.lti/1 model (A, B)");
     z->add_option("model", c2d.input, "model file (default stdin)")->type_name("FILE");
-    z->add_option("--dt", c2d.dt_s, "sample period in s (default: the model's dt)")->type_name("S")->check(CLI::PositiveNumber);
+    z->add_option("--dt", c2d.dt_s, "sample period in s (default: the model's dt)")->type_name("S")->check(rig::io::positive_number());
     z->add_option("-o,--output", c2d.output, "output file (default stdout)")->type_name("FILE");
     for (auto* sub : {d, c, q, z}) rig::io::add_precision_option(*sub, precision);
 

@@ -8,6 +8,7 @@
 #include "rig/control/design.hpp"
 #include "rig/control/zoh.hpp"
 #include "rig/io/cli.hpp"
+#include "rig/io/flag_checks.hpp"
 
 namespace rig::control {
 
@@ -49,7 +50,7 @@ int run_riccati(const RiccatiOptions& o, const std::string& provenance, bool dis
   out["equation"] = discrete ? "dare" : "care";
   out["method"] = s.method;
   out["X"] = rows_json(s.X);
-  out["K"] = rows_json(s.K);
+  out["K"] = rows_json(without_negligible(s.K));
   out["poles"] = complex_json(s.poles);
   out["residual"] = s.residual;
   out["iterations"] = s.iterations;
@@ -63,7 +64,7 @@ int run_riccati(const RiccatiOptions& o, const std::string& provenance, bool dis
 
 int run_design(const DesignOptions& o, const std::string& provenance) {
   if (o.format != "json" && o.format != "header")
-    fail_usage(fmt::format("--format {}: expected json or header", o.format));
+    fail_usage(fmt::format("--format '{}' is not known; expected json or header", io::clip_text(o.format)));
   Design d;
   if (!o.document.empty()) {
     io::Document doc = o.document == "-" ? read_input("-") : read_input(io::find_model(o.document).string());
@@ -80,11 +81,16 @@ int run_design(const DesignOptions& o, const std::string& provenance) {
     if (*o.dt_s > 0) d.dt_s = *o.dt_s;
     else d.dt_s.reset();
   }
-  if (o.integral_scale) d.integral_scale = *o.integral_scale;
+  if (o.integral_scale) {
+    if (!(*o.integral_scale > 0) || !std::isfinite(*o.integral_scale))
+      fail_usage(fmt::format("--integral-scale {}: expected a finite number > 0", *o.integral_scale));
+    d.integral_scale = *o.integral_scale;
+  }
   const Gains g = design_gains(d);
   if (o.format == "header") {
     io::Output out(o.output);
-    out.stream() << gains_header(g, generator(provenance), o.prefix, o.precision);
+    out.stream() << gains_header(g, HeaderOptions{.generator = generator(provenance), .name = o.prefix, .scalar = o.scalar,
+                                                  .precision = o.precision});
     out.commit();
     return 0;
   }

@@ -102,6 +102,8 @@ void read_options(const Document& doc, Design& d) {
   if (d.discretization != "zoh" && d.discretization != "lqrd")
     fail_data(fmt::format("/discretization is \"{}\": expected \"zoh\" or \"lqrd\"", d.discretization), Where{doc.name});
   d.integral_scale = j.contains("integral_scale") ? io::number(doc, j["integral_scale"], "/integral_scale") : 1.0;
+  if (!(d.integral_scale > 0))
+    fail_data(fmt::format("/integral_scale is {}: expected a number > 0", d.integral_scale), Where{doc.name});
   d.source = doc.name;
 }
 

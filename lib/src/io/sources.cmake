@@ -6,4 +6,5 @@ target_sources(rig PRIVATE
   src/io/table.cpp
   src/io/json.cpp
   src/io/cli.cpp
+  src/io/c_header.cpp
   src/io/flag_checks.cpp)

@@ -1,13 +1,14 @@
 // Output formats of gen-trajectory: CSV (DESIGN.md data contract), rig.trajectory/1 JSON, and a
 // C header of const float arrays for the boards (thesis 5.1.1).
-#include <cctype>
 #include <cstdlib>
 #include <ostream>
 
 #include <fmt/format.h>
 
+#include "rig/io/c_header.hpp"
 #include "rig/io/csv.hpp"
 #include "rig/io/error.hpp"
+#include "rig/io/flag_checks.hpp"
 #include "rig/io/json.hpp"
 #include "rig/traj/export.hpp"
 
@@ -17,7 +18,7 @@ Format parse_format(std::string_view text) {
   if (text == "csv") return Format::csv;
   if (text == "json") return Format::json;
   if (text == "header") return Format::header;
-  fail_usage(fmt::format("--format '{}' is not known; expected csv, json or header", text));
+  fail_usage(fmt::format("--format '{}' is not known; expected csv, json or header", io::clip_text(text)));
 }
 
 namespace {
@@ -32,25 +33,6 @@ void write_preamble(io::CsvWriter& w, const ExportInfo& info) {
 double rounded(double v, int precision) {
   if (precision <= 0) return v;
   return std::strtod(fmt::format("{:.{}g}", v, precision).c_str(), nullptr);
-}
-
-// a C float literal: shortest float text, with a point or exponent so the 'f' suffix is valid
-std::string float_literal(double v) {
-  std::string s = fmt::format("{}", static_cast<float>(v));
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s + "f";
-}
-
-bool is_identifier(std::string_view s) {
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0])) != 0) return false;
-  for (char c : s)
-    if (std::isalnum(static_cast<unsigned char>(c)) == 0 && c != '_') return false;
-  return true;
-}
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
 }
 
 } // namespace
@@ -100,27 +82,19 @@ void write_json(std::span<const Sample> samples, std::ostream& out, const Export
 }
 
 void write_c_header(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info) {
-  if (!is_identifier(info.name))
-    fail_usage(fmt::format("--name '{}' is not a C identifier; expected letters, digits and '_', not starting with a digit", info.name));
-  const std::string macro = upper(info.name);
-  std::string text;
-  text += fmt::format("/* {} */\n", info.provenance.substr(info.provenance.rfind("# ", 0) == 0 ? 2 : 0));
-  text += fmt::format("/* reference trajectory: shape {}, length {} m, motion {} s; columns in SI, world frame */\n", info.shape,
-                      info.length_m, info.motion_time_s);
-  text += fmt::format("#ifndef {0}_TRAJECTORY_H\n#define {0}_TRAJECTORY_H\n\n", macro);
-  text += fmt::format("#define {}_SAMPLES {}\n", macro, samples.size());
-  text += fmt::format("#define {}_PERIOD_S {}\n\n", macro, float_literal(info.period_s));
+  io::CHeader h(info.name, "trajectory", io::parse_c_scalar(info.scalar), info.precision, "--name");
+  h.comment(info.provenance.substr(info.provenance.rfind("# ", 0) == 0 ? 2 : 0));
+  h.comment(fmt::format("reference trajectory: shape {}, length {} m, motion {} s; columns in SI, world frame", info.shape,
+                        info.length_m, info.motion_time_s));
+  const std::string size = h.count("SAMPLES", static_cast<long long>(samples.size()));
+  h.scalar("PERIOD_S", info.period_s);
+  // one array per column
+  std::vector<double> column(samples.size());
   for (std::size_t c = 0; c < sample_columns.size(); ++c) {
-    text += fmt::format("static const float {}_{}[{}_SAMPLES] = {{", info.name, sample_columns[c], macro);
-    for (std::size_t k = 0; k < samples.size(); ++k) {
-      text += (k % 8 == 0) ? "\n  " : " ";
-      text += float_literal(samples[k].values()[c]);
-      if (k + 1 < samples.size()) text += ',';
-    }
-    text += "\n};\n\n";
+    for (std::size_t k = 0; k < samples.size(); ++k) column[k] = samples[k].values()[c];
+    h.array(sample_columns[c], column, size);
   }
-  text += fmt::format("#endif /* {}_TRAJECTORY_H */\n", macro);
-  out << text;
+  out << h.finish();
   out.flush();
   if (!out) fail_io("cannot write the output");
 }

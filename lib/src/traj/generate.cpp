@@ -1,13 +1,14 @@
 // gen-trajectory's job: the subcommand and flags become a plan of moves, which is sampled,
 // optionally filtered, and written as CSV, JSON or a C header.
-#include <charconv>
 #include <cmath>
 #include <istream>
 #include <limits>
 
 #include <fmt/format.h>
 
+#include "rig/io/c_header.hpp"
 #include "rig/io/error.hpp"
+#include "rig/io/flag_checks.hpp"
 #include "rig/traj/butterworth.hpp"
 #include "rig/traj/export.hpp"
 #include "rig/traj/generate.hpp"
@@ -17,12 +18,11 @@ namespace rig::traj {
 
 namespace {
 
-bool parse_double(std::string_view text, double& v) {
+// a coordinate of a point: why it is not a finite number (empty when it is one)
+std::string parse_coordinate(std::string_view text, double& v) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
   while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  return !text.empty() && r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(v);
+  return io::parse_finite(text, v);
 }
 
 void check_rate_limit(double value, const char* flag) {
@@ -39,8 +39,13 @@ Move path_move(PathPtr path, const ProfileLimits& limits) {
 
 std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, const std::string& in_name) {
   if (o.points.empty()) return read_waypoints(in, in_name);
-  if (!o.input.empty() && o.input != "-")
-    fail_usage(fmt::format("--points and the waypoint file '{}' both give the waypoints; expected one of them", o.input));
+  // --points takes every word up to the next flag, so a file after the points lands among them
+  // (--points 0,0 1,1 w.csv): a last word without a comma is that file, not a point
+  const std::string& last = o.points.back();
+  const std::string file = last.find(',') == std::string::npos ? last : o.input == "-" ? std::string() : o.input;
+  if (!file.empty())
+    fail_usage(fmt::format("--points and the waypoint file '{}' both give the waypoints; expected one of them",
+                           io::clip_text(file)));
   std::vector<Waypoint> pts;
   for (std::size_t i = 0; i < o.points.size(); ++i)
     pts.push_back({parse_point(o.points[i], "--points"), Where{fmt::format("--points (point {})", i + 1)}});
@@ -52,11 +57,14 @@ std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, cons
 
 Vec2 parse_point(const std::string& text, const std::string& flag) {
   const auto comma = text.find(',');
-  double x = 0, y = 0;
-  if (comma == std::string::npos || !parse_double(std::string_view(text).substr(0, comma), x) ||
-      !parse_double(std::string_view(text).substr(comma + 1), y))
-    fail_usage(fmt::format("{} '{}' is not a point; expected X,Y with two finite numbers in m (e.g. 1.5,-2)", flag, text));
-  return {x, y};
+  double v[2] = {0, 0};
+  std::string why = comma == std::string::npos ? "no comma" : "";
+  for (int i = 0; i < 2 && why.empty(); ++i)
+    why = parse_coordinate(i == 0 ? std::string_view(text).substr(0, comma) : std::string_view(text).substr(comma + 1), v[i]);
+  if (!why.empty())
+    fail_usage(fmt::format("{} '{}' is not a point ({}); expected X,Y with two finite numbers in m (e.g. 1.5,-2)", flag,
+                           io::clip_text(text), why));
+  return {v[0], v[1]};
 }
 
 Plan make_plan(const GenerateOptions& o, std::istream& in, const std::string& in_name) {
@@ -127,6 +135,8 @@ int generate(const GenerateOptions& o, std::istream& in, const std::string& in_n
   const Format format = parse_format(o.format);
   if (!(o.filter_hz >= 0) || !std::isfinite(o.filter_hz))
     fail_usage(fmt::format("--filter-hz {} is not a cutoff frequency >= 0 in Hz", o.filter_hz));
+  // the header's name and type are checked before anything is sampled
+  if (format == Format::header) (void)io::CHeader(o.name, "trajectory", io::parse_c_scalar(o.scalar), o.precision, "--name");
   const Plan plan = make_plan(o, in, in_name);
   Sampler sampler(plan);
   ExportInfo info{.provenance = provenance,
@@ -136,6 +146,7 @@ int generate(const GenerateOptions& o, std::istream& in, const std::string& in_n
                   .motion_time_s = sampler.motion_time_s(),
                   .precision = o.precision,
                   .name = o.name,
+                  .scalar = o.scalar,
                   .limits = o.limits,
                   .heading = o.heading};
   for (const Move& m : plan.moves)

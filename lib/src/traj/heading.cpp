@@ -1,12 +1,12 @@
 // Heading: tangent or fixed, and a limiter that keeps |omega| <= omega_max and |alpha| <= alpha_max
 // (the thesis limits the tangent heading afterwards, Appendix A lines 136-149).
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "rig/io/error.hpp"
+#include "rig/io/flag_checks.hpp"
 #include "rig/traj/heading.hpp"
 
 namespace rig::traj {
@@ -15,17 +15,18 @@ HeadingSpec parse_heading(std::string_view text) {
   HeadingSpec h;
   if (text == "tangent") return h;
   constexpr std::string_view prefix = "fixed:";
+  std::string why = "expected 'tangent' or 'fixed:RAD' (e.g. fixed:0.5)";
   if (text.substr(0, prefix.size()) == prefix) {
-    const std::string_view num = text.substr(prefix.size());
     double v = 0;
-    const auto r = std::from_chars(num.data(), num.data() + num.size(), v);
-    if (r.ec == std::errc() && r.ptr == num.data() + num.size() && std::isfinite(v)) {
+    const std::string bad = io::parse_finite(text.substr(prefix.size()), v);
+    if (bad.empty()) {
       h.mode = HeadingSpec::Mode::fixed;
       h.fixed_rad = v;
       return h;
     }
+    why = bad + "; expected fixed:RAD with a finite angle in rad (e.g. fixed:0.5)";
   }
-  fail_usage(fmt::format("--heading '{}' is not understood; expected 'tangent' or 'fixed:RAD' (e.g. fixed:0.5)", text));
+  fail_usage(fmt::format("--heading '{}' is not understood: {}", io::clip_text(text), why));
 }
 
 double unwrap_near(double angle_rad, double near_rad) {

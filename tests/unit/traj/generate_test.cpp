@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <functional>
 #include <sstream>
 
 #include "rig/io/error.hpp"
@@ -65,7 +66,51 @@ TEST_CASE("bad input: exit 2 or 65 and nothing written") {
 TEST_CASE("parse_point reads X,Y") {
   CHECK(parse_point("1.5,-2", "--to") == Vec2(1.5, -2));
   CHECK(parse_point("+1e-3, 4", "--to") == Vec2(1e-3, 4));
-  for (const char* bad : {"1", "1,", ",2", "a,b", "1,2,3", "nan,1", "1,inf"}) CHECK_THROWS_AS((void)parse_point(bad, "--to"), rig::Error);
+  for (const char* bad : {"1", "1,", ",2", "a,b", "1,2,3", "nan,1", "1,inf", "1e400,0", "0,-1e999"})
+    CHECK_THROWS_AS((void)parse_point(bad, "--to"), rig::Error);
+}
+
+namespace {
+std::string usage_message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const rig::Error& e) {
+    CHECK(e.code() == rig::Exit::usage);
+    return e.message();
+  }
+  FAIL("no error");
+  return {};
+}
+} // namespace
+
+TEST_CASE("parse_point's messages: out of range for 1e400, long text clipped, the flag named") {
+  const std::string huge = usage_message([] { (void)parse_point("1e400,0", "--to"); });
+  CHECK(huge.rfind("--to '1e400,0' is not a point", 0) == 0);
+  CHECK(huge.find("'1e400' is out of the range of a double") != std::string::npos);
+  const std::string long_text(5000, '7');
+  const std::string clipped = usage_message([&] { (void)parse_point(long_text + ",1", "--from"); });
+  CHECK(clipped.size() < 250);
+  CHECK(clipped.find("(5002 characters)") != std::string::npos);
+  CHECK(usage_message([] { (void)parse_point("1;2", "--at"); }).find("(no comma)") != std::string::npos);
+}
+
+TEST_CASE("--points does not swallow a waypoint file: the file after the points is named as a conflict") {
+  GenerateOptions o = shape("polyline");
+  o.points = {"0,0", "1,1", "w.csv"};
+  std::istringstream in("x,y\n0,0\n2,2\n");
+  const std::string m = usage_message([&] { (void)make_plan(o, in, "<stdin>"); });
+  CHECK(m.find("--points and the waypoint file 'w.csv' both give the waypoints") != std::string::npos);
+  // the same when the file is given as the positional argument
+  o.points = {"0,0", "1,1"};
+  o.input = "w.csv";
+  CHECK(usage_message([&] { (void)make_plan(o, in, "<stdin>"); }).find("'w.csv'") != std::string::npos);
+  // a broken point is still a broken point, not a file
+  o.input = "-";
+  o.points = {"0,0", "1,x"};
+  CHECK(usage_message([&] { (void)make_plan(o, in, "<stdin>"); }).find("--points '1,x' is not a point") != std::string::npos);
+  // the points alone make the path
+  o.points = {"0,0", "1,1"};
+  CHECK(make_plan(o, in, "<stdin>").moves.size() == 1);
 }
 
 TEST_CASE("every format of every shape runs") {

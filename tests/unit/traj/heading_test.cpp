@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 
 #include "rig/io/error.hpp"
 #include "rig/traj/heading.hpp"
@@ -12,7 +13,25 @@ TEST_CASE("--heading parses tangent and fixed:RAD") {
   const HeadingSpec f = parse_heading("fixed:-0.25");
   CHECK(f.mode == HeadingSpec::Mode::fixed);
   CHECK(f.fixed_rad == -0.25);
-  for (const char* bad : {"fixed:", "fixed:abc", "fixed:nan", "tangential", ""}) CHECK_THROWS_AS((void)parse_heading(bad), rig::Error);
+  for (const char* bad : {"fixed:", "fixed:abc", "fixed:nan", "fixed:inf", "fixed:1e400", "fixed: 1", "tangential", ""})
+    CHECK_THROWS_AS((void)parse_heading(bad), rig::Error);
+}
+
+TEST_CASE("--heading's messages: out of range for 1e400, long text clipped") {
+  const auto message = [](const std::string& text) {
+    try {
+      (void)parse_heading(text);
+    } catch (const rig::Error& e) {
+      return e.message();
+    }
+    return std::string();
+  };
+  const std::string huge = message("fixed:1e400");
+  CHECK(huge.rfind("--heading 'fixed:1e400' is not understood: '1e400' is out of the range of a double", 0) == 0);
+  const std::string clipped = message("fixed:" + std::string(3000, '1') + "x");
+  CHECK(clipped.size() < 300);
+  CHECK(clipped.find("characters)") != std::string::npos);
+  CHECK(message(std::string(3000, 'q')).size() < 200);
 }
 
 TEST_CASE("unwrap_near keeps an angle within pi of its neighbour") {

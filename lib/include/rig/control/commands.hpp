@@ -7,13 +7,15 @@
 namespace rig::control {
 
 //! lqi-gains design [DOCUMENT] [--plant P] [--dt S] [--integral-scale K] [--format json|header]
+//! [--prefix ID] [--scalar float|double]
 struct DesignOptions {
   std::string document;                 //!< a rig.design/1 path or name in share/rig; empty: --plant's default
   std::string plant;                    //!< replaces the document's plant; alone: its default design
   std::optional<double> dt_s;           //!< overrides the document's dt (0 = continuous)
   std::optional<double> integral_scale; //!< overrides the document's integral_scale
   std::string format = "json";          //!< "json" (rig.gains/1) or "header" (C)
-  std::string prefix;                   //!< C identifier prefix for --format header (default: PLANT_)
+  std::string prefix;                   //!< C identifier prefix for --format header (default: PLANT)
+  std::string scalar = "float";         //!< the header's type: float or double
   std::string output = "-";
   int precision = 0;                    //!< significant digits; 0 = shortest round trip
 };

@@ -42,10 +42,24 @@ struct Gains {
 //! Solves a design: LQR or LQI, continuous or discrete.
 Gains design_gains(const Design& d);
 
+//! Gain entries smaller than this times the largest entry of their matrix are written as 0: the
+//! Riccati solve leaves ~1e-28 where a decoupled plant's gain is exactly zero.
+inline constexpr double negligible_gain = 1e-15;
+//! K with its negligible entries set to exactly 0 (every gain matrix is written through this).
+Eigen::MatrixXd without_negligible(const Eigen::MatrixXd& K);
+
 //! The rig.gains/1 document of a design.
 OrderedJson gains_json(const Gains& g, const std::string& generator);
-//! The gains as a C header for the boards (arrays of RIG_GAINS_SCALAR, float by default), numbers
-//! with `precision` significant digits (0: 17, enough to read back the same double).
-std::string gains_header(const Gains& g, const std::string& generator, const std::string& prefix, int precision = 0);
+
+//! How the C header of gains is written (rig/io/c_header.hpp style).
+struct HeaderOptions {
+  std::string generator;        //!< the provenance, first comment line
+  std::string name;             //!< identifier prefix; empty: the plant name in capitals
+  std::string scalar = "float"; //!< float or double
+  int precision = 0;            //!< significant digits; 0: shortest round trip
+};
+//! The gains as a C header for the boards: NAME_STATES, NAME_INPUTS, NAME_INTEGRATED, NAME_DT_S and
+//! the arrays NAME_K_STATE[inputs][states], NAME_K_INTEGRAL[inputs][integrated].
+std::string gains_header(const Gains& g, const HeaderOptions& o);
 
 } // namespace rig::control

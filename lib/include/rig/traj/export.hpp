@@ -24,6 +24,7 @@ struct ExportInfo {
   double motion_time_s = 0;
   int precision = 0;       //!< significant digits, 0 = shortest round trip
   std::string name = "traj"; //!< C identifier prefix for the header
+  std::string scalar = "float"; //!< the header's type: float or double
   ProfileLimits limits;      //!< the timing limits the trajectory was made with
   std::string heading = "tangent";
 };
@@ -35,7 +36,8 @@ void write_csv(std::span<const Sample> samples, std::ostream& out, const ExportI
 //! {"schema": "rig.trajectory/1", "period_s", "samples", "length_m", "motion_time_s", "limits",
 //! "heading", "columns": [...], "data": {"t": [...], ...}}.
 void write_json(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info);
-//! A C header (thesis 5.1.1): #defines of the sample count and period, one const float array per column.
+//! A C header (thesis 5.1.1) in the style of rig/io/c_header.hpp: NAME_SAMPLES and NAME_PERIOD_S
+//! defined, one const float (or double) array name_<column> per column.
 void write_c_header(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info);
 
 } // namespace rig::traj

@@ -46,6 +46,7 @@ struct GenerateOptions {
   std::string format = "csv";
   int precision = 0;
   std::string name = "traj"; //!< prefix of the C header's identifiers
+  std::string scalar = "float"; //!< the C header's type: float or double
 };
 
 //! Parses "X,Y" (a usage error naming `flag` otherwise).
