@@ -46,7 +46,6 @@ void add_common(CLI::App& sub, rig::traj::GenerateOptions& o, std::string& outpu
       ->check(positive_number())
       ->group("Output");
   sub.add_option("--format", o.format, "csv, json (rig.trajectory/1) or header (C, const float arrays)")
-      ->check(CLI::IsMember({"csv", "json", "header"}))
       ->capture_default_str()
       ->group("Output");
   sub.add_option("--name,--prefix", o.name, "prefix of the C header's identifiers")
@@ -54,7 +53,6 @@ void add_common(CLI::App& sub, rig::traj::GenerateOptions& o, std::string& outpu
       ->capture_default_str()
       ->group("Output");
   sub.add_option("--scalar", o.scalar, "the C header's type: float or double")
-      ->check(CLI::IsMember({"float", "double"}))
       ->capture_default_str()
       ->group("Output");
   sub.add_option("-o,--output", output, "output file (default: stdout)")->group("Output");

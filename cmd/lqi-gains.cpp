@@ -35,12 +35,11 @@ exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing 
     d->add_option("--integral-scale", design.integral_scale, "multiply K_integral by K > 0 after the solve (default 1)")
         ->type_name("K")
         ->check(rig::io::positive_number());
-    d->add_option("--format", design.format, "json (rig.gains/1) or header (C)")->check(CLI::IsMember({"json", "header"}));
+    d->add_option("--format", design.format, "json (rig.gains/1) or header (C)");
     d->add_option("--prefix,--name", design.prefix, "C identifier prefix for --format header (default: PLANT)")
         ->type_name("ID")
         ->check(rig::io::c_identifier());
-    d->add_option("--scalar", design.scalar, "the header's type: float (default) or double")
-        ->check(CLI::IsMember({"float", "double"}));
+    d->add_option("--scalar", design.scalar, "the header's type: float (default) or double");
     d->add_option("-o,--output", design.output, "output file (default stdout)")->type_name("FILE");
 
     auto* c = app.add_subcommand("care", "solve A'X + XA - (XB+N) R^-1 (B'X+N') + Q = 0 (rig.riccati/1 in)");

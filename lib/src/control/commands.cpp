@@ -7,6 +7,7 @@
 #include "rig/control/commands.hpp"
 #include "rig/control/design.hpp"
 #include "rig/control/zoh.hpp"
+#include "rig/io/c_header.hpp"
 #include "rig/io/cli.hpp"
 #include "rig/io/flag_checks.hpp"
 
@@ -65,6 +66,7 @@ int run_riccati(const RiccatiOptions& o, const std::string& provenance, bool dis
 int run_design(const DesignOptions& o, const std::string& provenance) {
   if (o.format != "json" && o.format != "header")
     fail_usage(fmt::format("--format '{}' is not known; expected json or header", io::clip_text(o.format)));
+  (void)io::parse_c_scalar(o.scalar);
   Design d;
   if (!o.document.empty()) {
     io::Document doc = o.document == "-" ? read_input("-") : read_input(io::find_model(o.document).string());

@@ -82,7 +82,7 @@ void write_json(std::span<const Sample> samples, std::ostream& out, const Export
 }
 
 void write_c_header(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info) {
-  io::CHeader h(info.name, "trajectory", io::parse_c_scalar(info.scalar), info.precision, "--name");
+  io::CHeader h(info.name.empty() ? "traj" : info.name, "trajectory", io::parse_c_scalar(info.scalar), info.precision, "--name");
   h.comment(info.provenance.substr(info.provenance.rfind("# ", 0) == 0 ? 2 : 0));
   h.comment(fmt::format("reference trajectory: shape {}, length {} m, motion {} s; columns in SI, world frame", info.shape,
                         info.length_m, info.motion_time_s));

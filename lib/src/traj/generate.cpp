@@ -133,10 +133,11 @@ Plan make_plan(const GenerateOptions& o, std::istream& in, const std::string& in
 
 int generate(const GenerateOptions& o, std::istream& in, const std::string& in_name, std::ostream& out, const std::string& provenance) {
   const Format format = parse_format(o.format);
+  (void)io::parse_c_scalar(o.scalar);
   if (!(o.filter_hz >= 0) || !std::isfinite(o.filter_hz))
     fail_usage(fmt::format("--filter-hz {} is not a cutoff frequency >= 0 in Hz", o.filter_hz));
   // the header's name and type are checked before anything is sampled
-  if (format == Format::header) (void)io::CHeader(o.name, "trajectory", io::parse_c_scalar(o.scalar), o.precision, "--name");
+  if (format == Format::header) (void)io::CHeader(o.name.empty() ? "traj" : o.name, "trajectory", io::parse_c_scalar(o.scalar), o.precision, "--name");
   const Plan plan = make_plan(o, in, in_name);
   Sampler sampler(plan);
   ExportInfo info{.provenance = provenance,

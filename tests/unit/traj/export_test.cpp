@@ -78,12 +78,17 @@ TEST_CASE("header: guard, #defines of count and period, const float arrays, vali
   // "0f" would not be C: every literal has a point or an exponent
   CHECK(h.find(" 0f") == std::string::npos);
   CHECK(h.find(" 0.0f") != std::string::npos);
-  for (const char* bad : {"9lives", "", "a b", "x-y"}) {
+  for (const char* bad : {"9lives", "a b", "x-y", "_-"}) {
     CAPTURE(bad);
     i.name = bad;
     std::ostringstream o;
     CHECK_THROWS_AS(write_c_header(s, o, i), rig::Error);
   }
+  // an empty name is the default, as lqi-gains's empty prefix is the plant's
+  i.name = "";
+  std::ostringstream dflt;
+  write_c_header(s, dflt, i);
+  CHECK(dflt.str().find("static const float traj_x[TRAJ_SAMPLES]") != std::string::npos);
 }
 
 TEST_CASE("header: the double variant, and a provenance that cannot end its comment early") {

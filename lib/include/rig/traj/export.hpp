@@ -23,7 +23,7 @@ struct ExportInfo {
   double length_m = 0;     //!< arc length of the path(s)
   double motion_time_s = 0;
   int precision = 0;       //!< significant digits, 0 = shortest round trip
-  std::string name = "traj"; //!< C identifier prefix for the header
+  std::string name = "traj"; //!< C identifier prefix for the header (empty: traj)
   std::string scalar = "float"; //!< the header's type: float or double
   ProfileLimits limits;      //!< the timing limits the trajectory was made with
   std::string heading = "tangent";
