@@ -1,5 +1,5 @@
 // Output formats of gen-trajectory: CSV (DESIGN.md data contract), rig.trajectory/1 JSON, and a
-// C header of const float arrays for the boards (thesis 5.1.1).
+// C header of const float arrays for the boards (thesis 5.1.1), in the style of rig/io/c_header.hpp.
 #include <cstdlib>
 #include <ostream>
 
