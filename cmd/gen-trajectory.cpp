@@ -91,8 +91,8 @@ int main(int argc, char** argv) {
     auto* poly = app.add_subcommand("polyline", "straight legs through waypoints, corners blended by arcs");
     poly->add_option("--points", o.points, "waypoints X,Y X,Y ... (default: a CSV with columns x,y on stdin)");
     poly->add_option("--radius", o.blend_radius_m, "corner blend radius in m (0: stop at each corner)")
-      ->check(non_negative_number())
-      ->capture_default_str();
+        ->check(non_negative_number())
+        ->capture_default_str();
     poly->add_option("file", o.input, "waypoint CSV (x,y columns); - for stdin")->capture_default_str();
 
     auto* sine = app.add_subcommand("sine", "the thesis's sine: x = a1*tau, y = a2*cos(omega*tau) - a2, tau in [0, t-end]");
