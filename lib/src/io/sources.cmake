@@ -7,4 +7,5 @@ target_sources(rig PRIVATE
   src/io/json.cpp
   src/io/cli.cpp
   src/io/files.cpp
-  src/io/flag_checks.cpp)
+  src/io/flag_checks.cpp
+  src/io/c_header.cpp)
