@@ -46,6 +46,7 @@ AirsatModel load_airsat_model(const std::string& name_or_path) {
   m.valve_min_duty = r.get("valve", "min_duty", 0, 1);
   m.valve_max_duty = r.get("valve", "max_duty", m.valve_min_duty, 1);
   m.valve_filter_tau_s = r.get("valve", "filter_time_constant_s", 0, 100);
+  m.pwm_counts = r.get("valve", "pwm_counts", 1, 1e9);
   m.tank_volume_m3 = r.get("gas", "tank_volume_m3", 1e-9, 10);
   m.tank_pressure_Pa = r.get("gas", "tank_pressure_Pa", 0, 1e9);
   m.thruster_regulator_Pa = r.get("gas", "thruster_regulator_Pa", 0, 1e8);
@@ -83,6 +84,10 @@ AirsatModel load_airsat_model(const std::string& name_or_path) {
   m.accel_noise_density = r.get("imu", "accel_noise_m_s2_per_sqrt_Hz", 0, 100);
   m.accel_bias_m_s2 = r.get("imu", "accel_bias_m_s2", -100, 100);
   m.gravity_m_s2 = r.get("imu", "gravity_m_s2", 0, 100);
+  m.envelope_position_error_m = r.get("envelope", "position_error_m", 1e-9, 1e6);
+  m.envelope_speed_m_s = r.get("envelope", "speed_m_s", 1e-9, 1e6);
+  m.envelope_omega_rad_s = r.get("envelope", "omega_rad_s", 1e-9, 1e6);
+  m.envelope_wheel_speed_rad_s = r.get("envelope", "wheel_speed_rad_s", 1e-9, 1e9);
   m.tracker_position_noise_m = r.get("tracker", "position_noise_m", 0, 10);
   m.tracker_heading_noise_rad = r.get("tracker", "heading_noise_rad", 0, 10);
   m.tracker_velocity_noise_m_s = r.get("tracker", "velocity_noise_m_s", 0, 10);

@@ -1,5 +1,6 @@
 // The simulation loop: board ticks at the control rate over RK4 physics steps, each step split at
 // the valves' PWM edges and the disturbances' start and end so nothing is integrated across a jump.
+// Every time is an integer count times its period (tick * period, step * dt), never a sum.
 #include "rig/sim/airsat_run.hpp"
 
 #include <algorithm>
@@ -12,7 +13,9 @@
 #include "airsat/airsat_app.hpp"
 #include "righost/host_io.hpp"
 #include "rig/sim/airsat_plant.hpp"
+#include "rig/sim/envelope.hpp"
 #include "rig/sim/reference.hpp"
+#include "rig/sim/run_timeline.hpp"
 #include "rig/sim/sensors.hpp"
 #include "rig/sim/valve.hpp"
 
@@ -22,10 +25,18 @@ namespace {
 
 constexpr double eps_s = 1e-12;
 
-// the board's stored trajectory is the streamed reference
-struct StreamSource final : righost::Trajectory<double>::Source {
-  ReferenceStream* ref = nullptr;
-  bool at(double t, double (&s)[6]) override { return ref->at(t, s); }
+// the board's stored trajectory is the reference; the board's t_run_s is a sum of periods, so
+// it is read as the tick it stands for, k = round(t / period), and answered at k * period
+struct ReferenceSource final : righost::Trajectory<double>::Source {
+  const Reference* ref = nullptr;
+  double period_s = 0;
+  std::int64_t last_k = 0; //!< the sample commanded last
+  bool at(double t, double (&s)[6]) override {
+    const std::int64_t k = std::llround(t / period_s);
+    if (!ref->at(static_cast<double>(k) * period_s, s)) return false;
+    last_k = k;
+    return true;
+  }
 };
 
 airsat::Config<double> board_config(const AirsatModel& m, const AirsatPlant& plant, const rigfw::LqiGains<double>& gains,
@@ -77,14 +88,14 @@ bool finite(const AirsatState& s) {
 } // namespace
 
 RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains, const Scenario& sc, const RunOptions& opt,
-                      io::CsvReader& reader, std::ostream& out, const std::string& provenance) {
+                      const Reference& ref, std::ostream& out, const std::string& provenance) {
   // the board ticks on physics step boundaries
   const double period = m.control_period_s;
   const auto steps_per_tick = static_cast<std::int64_t>(std::llround(period / opt.dt_s));
   if (!(opt.dt_s > 0) || steps_per_tick < 1 || std::abs(static_cast<double>(steps_per_tick) * opt.dt_s - period) > 1e-9 * period)
     fail_usage(fmt::format("--dt {} s must divide the board's control period {} s", opt.dt_s, period));
   const double dt = period / static_cast<double>(steps_per_tick);
-  ReferenceStream ref(reader);
+  const RunTimeline tl = plan_run(m, sc, ref, opt.max_time_s);
 
   const AirsatPlant plant(m, sc.surface, sc.thrusters);
   AirsatState s = sc.initial;
@@ -101,8 +112,9 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
   righost::Imu<double> imu_pins;
   righost::PoseSource<double> pose_pins;
   righost::Trajectory<double> trajectory;
-  StreamSource source;
+  ReferenceSource source;
   source.ref = &ref;
+  source.period_s = period;
   trajectory.source = &source;
   airsat::Io<double> io{clock, serial, valves_pins, motor_pins, imu_pins, pose_pins, trajectory};
   ImuModel imu(m, period, sc.gyro_bias_rad_s, sc.accel_bias_m_s2, opt.seed);
@@ -112,14 +124,14 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
 
   // timed commands: the start line, then the scenario's own
   struct Command {
-    double t;
+    std::int64_t tick;
     std::string line;
   };
   std::vector<Command> commands;
-  if (sc.actuation) commands.push_back({sc.start_s, "start"});
+  if (sc.actuation) commands.push_back({tl.start_tick, "start"});
   for (const auto& e : sc.events)
-    if (e.kind == ScenarioEvent::Kind::command) commands.push_back({e.t_s, e.line});
-  std::stable_sort(commands.begin(), commands.end(), [](const Command& a, const Command& b) { return a.t < b.t; });
+    if (e.kind == ScenarioEvent::Kind::command) commands.push_back({first_tick_at(e.t_s, period), e.line});
+  std::stable_sort(commands.begin(), commands.end(), [](const Command& a, const Command& b) { return a.tick < b.tick; });
   std::size_t next_command = 0;
   const bool uses_imu = sc.attitude == AttitudeSensing::imu || sc.position == PositionSensing::imu;
   const bool uses_tracker = sc.attitude == AttitudeSensing::tracker || sc.position == PositionSensing::tracker;
@@ -151,17 +163,19 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
   };
 
   io::CsvWriter log(out, io::CsvWriter::Options{opt.precision, 32u << 20, false});
-  log.comments(reader.comments(), provenance);
+  log.comments(ref.comments(), provenance);
   log.header(log_columns());
   std::vector<double> row(log_columns().size());
 
   RunSummary sum;
   sum.scenario = sc.name;
   const double gas0 = s.gas_kg;
-  double sum_pos = 0, sum_head = 0, last_unsettled = 0;
-  const double ref_t0 = sc.start_s + m.countdown_s; // where RUNNING would begin
-  double end_t = HUGE_VAL;
+  double sum_pos = 0, sum_head = 0;
+  std::optional<std::int64_t> last_unsettled_k; // the last sample with an error out of its band
+  bool unsettled_now = false;                   // at the last RUNNING tick
   double v_prev[2] = {s.vx, s.vy};
+  // a command under half a PWM count is no command (the timer outputs 0): residue is not counted
+  const double least_duty = 0.5 / m.pwm_counts;
 
   for (std::int64_t n = 0;; ++n) {
     const double t = static_cast<double>(n) * dt;
@@ -169,8 +183,8 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
       const std::int64_t tick = n / steps_per_tick;
       // scenario events that take effect at ticks: valve faults, serial lines, random forces
       for (const auto& e : sc.events)
-        if (e.kind == ScenarioEvent::Kind::valve_fault && e.t_s <= t + eps_s) valves[static_cast<std::size_t>(e.valve)].fault = e.fault;
-      while (next_command < commands.size() && commands[next_command].t <= t + eps_s) serial.send_line(commands[next_command++].line);
+        if (e.kind == ScenarioEvent::Kind::valve_fault && tick >= first_tick_at(e.t_s, period)) valves[static_cast<std::size_t>(e.valve)].fault = e.fault;
+      while (next_command < commands.size() && commands[next_command].tick <= tick) serial.send_line(commands[next_command++].line);
       if (uses_random)
         for (double& r : rand_f) r = normal(disturbance_rng);
       // sensors
@@ -226,26 +240,25 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
         sum_head += std::abs(eth);
         sum.max_position_error_m = std::max(sum.max_position_error_m, epos);
         sum.max_heading_error_rad = std::max(sum.max_heading_error_rad, std::abs(eth));
-        if (epos > opt.settle_position_m || std::abs(eth) > opt.settle_heading_rad) last_unsettled = tel.t_run_s;
+        unsettled_now = epos > opt.settle_position_m || std::abs(eth) > opt.settle_heading_rad;
+        if (unsettled_now) last_unsettled_k = source.last_k;
         for (int j = 0; j < 4; ++j) {
           sum.valve_saturated_ticks += tel.duty[j] >= 1.0;
-          sum.valve_below_min_ticks += tel.duty[j] > 0 && tel.duty[j] < m.valve_min_duty;
+          sum.valve_below_min_ticks += tel.duty[j] >= least_duty && tel.duty[j] < m.valve_min_duty;
         }
         sum.motor_duty_capped_ticks += tel.motor.enable && tel.motor.duty >= m.motor_duty_max;
         sum.motor_cutoff_ticks += cutoff && !tel.motor.enable;
       }
-      // the host follows the reference clock too, so the run ends with it even after a stop
-      if (end_t == HUGE_VAL && t >= ref_t0 - eps_s) {
-        double scratch[6];
-        if (!ref.at(t - ref_t0, scratch)) end_t = t + sc.hold_s;
-      }
+      // the run ends on the time line's last tick even after a stop; beyond the envelope, here
+      const bool last = tick == tl.end_tick;
+      const std::string breach = envelope_breach(m, s, running ? std::optional<double>(epos) : std::nullopt);
 
-      if (tick % opt.log_every == 0 || t >= end_t - eps_s) {
+      if (tick % opt.log_every == 0 || last || !breach.empty()) {
         std::size_t k = 0;
         const auto put = [&](double v) { row[k++] = v; };
         put(t);
         put(static_cast<double>(tel.state));
-        put(tel.t_run_s - (running ? period : 0.0));
+        put(ref.t0_s() + static_cast<double>(source.last_k) * period); // the reference's own t of x_ref
         for (double v : truth) put(v);
         for (double v : tel.x_ref) put(v);
         put(ex);
@@ -271,7 +284,12 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
         put(gas0 - s.gas_kg);
         log.row(row);
       }
-      if (t >= end_t - eps_s) break;
+      // a diverged run's log ends on the row that shows it, a whole line
+      if (!breach.empty()) {
+        log.finish();
+        fail_operation(fmt::format("diverged at t = {} s: {}", t, breach));
+      }
+      if (last) break;
     }
 
     // one physics step, split where a valve closes, a PWM period starts or a disturbance changes
@@ -304,7 +322,10 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
       plant.advance(s, u, te - tc);
       tc = te;
     }
-    if (!finite(s)) fail_operation(fmt::format("the simulation diverged at t = {} s", t1));
+    if (!finite(s)) {
+      log.finish();
+      fail_operation(fmt::format("diverged at t = {} s: the state is no longer finite", t1));
+    }
     // extremes at every physics step
     bool limited = false;
     const double v = plant.driver_voltage(s, driver, &limited);
@@ -316,13 +337,15 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
   }
   log.finish();
 
-  sum.duration_s = end_t;
+  sum.duration_s = tl.time_s(tl.end_tick);
   sum.running_s = static_cast<double>(sum.running_ticks) * period;
   if (sum.running_ticks > 0) {
     sum.mean_position_error_m = sum_pos / static_cast<double>(sum.running_ticks);
     sum.mean_heading_error_rad = sum_head / static_cast<double>(sum.running_ticks);
   }
-  sum.settle_time_s = last_unsettled;
+  // settled when the last RUNNING tick was in both bands: after the last one that was not
+  if (sum.running_ticks > 0 && !unsettled_now)
+    sum.settle_time_s = last_unsettled_k ? static_cast<double>(*last_unsettled_k + 1) * period : 0.0;
   sum.gas_used_kg = gas0 - s.gas_kg;
   sum.gas_left_kg = s.gas_kg;
   const double rate = sum.duration_s > 0 ? sum.gas_used_kg / sum.duration_s : 0;

@@ -1,6 +1,7 @@
 #include "rig/sim/gains.hpp"
 
 #include <cmath>
+#include <iostream>
 
 #include <fmt/format.h>
 
@@ -22,6 +23,14 @@ void names(const io::Document& doc, const char* key, std::initializer_list<const
   if (!ok) fail_data(fmt::format("/{} is {}: the airsat board expects {}", key, v.dump(), expected), Where{doc.name});
 }
 
+// entries under 1e-15 of the matrix's largest are rounding residue of the solver where the
+// decoupled plant gives exact zeros (lqi-gains writes them as 0 since it learnt the same rule)
+void zero_residue(Eigen::MatrixXd& k) {
+  const double largest = k.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < k.size(); ++i)
+    if (std::abs(k.data()[i]) < gain_residue_ratio * largest) k.data()[i] = 0;
+}
+
 } // namespace
 
 rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_period_s) {
@@ -35,8 +44,10 @@ rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_perio
     if (std::abs(dt - control_period_s) > 1e-9 * control_period_s)
       fail_data(fmt::format("/dt is {} s: the gains are discrete for that period but the board runs every {} s", dt, control_period_s), Where{doc.name});
   }
-  const Eigen::MatrixXd ks = io::matrix(doc, io::member(doc, doc.json, "K_state", ""), "/K_state", 3, 6);
-  const Eigen::MatrixXd ki = io::matrix(doc, io::member(doc, doc.json, "K_integral", ""), "/K_integral", 3, 3);
+  Eigen::MatrixXd ks = io::matrix(doc, io::member(doc, doc.json, "K_state", ""), "/K_state", 3, 6);
+  Eigen::MatrixXd ki = io::matrix(doc, io::member(doc, doc.json, "K_integral", ""), "/K_integral", 3, 3);
+  zero_residue(ks);
+  zero_residue(ki);
   rigfw::LqiGains<double> g;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 6; ++c) g.K_state[r][c] = ks(r, c);
@@ -46,6 +57,8 @@ rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_perio
 }
 
 rigfw::LqiGains<double> load_gains(const std::string& path, double control_period_s) {
+  // "-": the gains come on standard input (the caller has made sure the reference does not)
+  if (path == "-") return read_gains(io::read_json(std::cin, "<stdin>"), control_period_s);
   return read_gains(io::load_json(path), control_period_s);
 }
 

@@ -1,44 +1,54 @@
 #include "rig/sim/reference.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace rig::sim {
 
-ReferenceStream::ReferenceStream(io::CsvReader& reader) : reader_(reader) {
-  col_t_ = reader_.require("t");
+Reference::Reference(io::CsvReader& reader) {
+  // every check of the reader runs on every row here, so a bad last row fails before the log
+  const std::size_t col_t = reader.require("t");
   const char* names[6] = {"x", "y", "theta", "vx", "vy", "omega"};
-  for (int i = 0; i < 6; ++i) cols_[i] = reader_.require(names[i]);
-  reader_.require_increasing(col_t_);
-  if (!reader_.next()) fail_data("the reference has no rows: expected at least one", Where{reader_.name()});
-  t0_ = reader_[col_t_];
-  tb_ = 0;
-  for (int i = 0; i < 6; ++i) b_[i] = reader_[cols_[i]];
-  have_b_ = true;
-  ta_ = tb_;
-  for (int i = 0; i < 6; ++i) a_[i] = b_[i];
-}
-
-bool ReferenceStream::advance() {
-  if (!reader_.next()) return false;
-  ta_ = tb_;
-  for (int i = 0; i < 6; ++i) a_[i] = b_[i];
-  tb_ = reader_[col_t_] - t0_;
-  for (int i = 0; i < 6; ++i) b_[i] = reader_[cols_[i]];
-  return true;
-}
-
-bool ReferenceStream::at(double t, double (&s)[6]) {
-  // move the window [ta, tb] forward until it holds t
-  while (t > tb_) {
-    if (!have_b_ || !advance()) {
-      have_b_ = false;
-      return false;
-    }
+  std::size_t cols[6];
+  for (int i = 0; i < 6; ++i) cols[i] = reader.require(names[i]);
+  reader.require_increasing(col_t);
+  while (reader.next()) {
+    t_.push_back(reader[col_t]);
+    std::array<double, 6> s{};
+    for (int i = 0; i < 6; ++i) s[static_cast<std::size_t>(i)] = reader[cols[i]];
+    s_.push_back(s);
   }
-  const double span = tb_ - ta_;
-  const double w = span > 0 ? (t - ta_) / span : 1.0;
-  for (int i = 0; i < 6; ++i) s[i] = a_[i] + (w < 0 ? 0.0 : w) * (b_[i] - a_[i]);
+  if (t_.empty()) fail_data("the reference has no rows: expected at least one", Where{reader.name()});
+  comments_ = reader.comments();
+}
+
+bool Reference::at(double t, double (&s)[6]) const {
+  // on the reference's own axis; a tick a rounding error past a row is on it
+  const double tr = t_.front() + t;
+  if (tr > t_.back() + reference_time_tolerance_s) return false;
+  if (tr <= t_.front() + reference_time_tolerance_s) {
+    std::copy(s_.front().begin(), s_.front().end(), s);
+    return true;
+  }
+  // the first row after tr, and the one before it
+  const auto hi = std::upper_bound(t_.begin(), t_.end(), tr);
+  if (hi == t_.end() || *(hi - 1) >= tr - reference_time_tolerance_s) {
+    const auto& row = s_[static_cast<std::size_t>(hi - t_.begin() - 1)];
+    std::copy(row.begin(), row.end(), s);
+    return true;
+  }
+  const auto b = static_cast<std::size_t>(hi - t_.begin());
+  const auto a = b - 1;
+  const double w = (tr - t_[a]) / (t_[b] - t_[a]);
+  for (std::size_t i = 0; i < 6; ++i) s[i] = s_[a][i] + w * (s_[b][i] - s_[a][i]);
   return true;
+}
+
+std::int64_t Reference::ticks(double period_s) const {
+  // k * period <= duration within the tolerance: floor, then one more for k = 0
+  return static_cast<std::int64_t>(std::floor((duration_s() + reference_time_tolerance_s) / period_s)) + 1;
 }
 
 } // namespace rig::sim

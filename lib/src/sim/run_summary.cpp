@@ -16,7 +16,8 @@ void write_summary(std::ostream& out, const RunSummary& s) {
   j["running_s"] = s.running_s;
   j["position_error_m"] = {{"max", s.max_position_error_m}, {"mean", s.mean_position_error_m}};
   j["heading_error_rad"] = {{"max", s.max_heading_error_rad}, {"mean", s.mean_heading_error_rad}};
-  j["settle_time_s"] = s.settle_time_s;
+  // a run that never settles has no settle time
+  j["settle_time_s"] = s.settle_time_s ? io::Json(*s.settle_time_s) : io::Json(nullptr);
   // an unused tank lasts forever: null rather than infinity, which JSON cannot hold
   j["gas"] = {{"used_kg", s.gas_used_kg}, {"left_kg", s.gas_left_kg},
               {"time_left_s", std::isfinite(s.time_left_s) ? io::Json(s.time_left_s) : io::Json(nullptr)}};

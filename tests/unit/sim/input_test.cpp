@@ -54,6 +54,26 @@ TEST_CASE("gains of the wrong shape, names or rate") {
   CHECK(code_of([] { rig::sim::load_gains("/nonexistent/gains.json", 0.01); }) == Exit::no_input);
 }
 
+TEST_CASE("gains: entries under 1e-15 of their matrix's largest are residue and read as zero") {
+  const std::string head = R"({"schema":"rig.gains/1","plant":"airsat","dt":null,"states":["x","y","theta","vx","vy","omega"],"inputs":["Fx","Fy","tau"],"integrated":["x","y","theta"],)";
+  // as older lqi-gains wrote them: 1e-28 where the decoupled plant gives exact zeros
+  const auto g = rig::sim::read_gains(rig::io::parse_json(head + R"("K_state":[[164.9,0,1e-28,362.1,0,-2e-28],[0,164.9,-1e-28,0,362.1,3e-28],[1e-27,0,0.112,0,0,7.75]],)"
+                                                                 R"("K_integral":[[-35.8,0,1e-30],[0,-35.8,0],[0,0,-3.47e-5]]})", "old.json"), 0.01);
+  CHECK(g.K_state[0][2] == 0.0);
+  CHECK(g.K_state[0][5] == 0.0);
+  CHECK(g.K_state[1][2] == 0.0);
+  CHECK(g.K_state[1][5] == 0.0);
+  CHECK(g.K_state[2][0] == 0.0);
+  CHECK(g.K_state[0][0] == 164.9);
+  CHECK(g.K_integral[0][2] == 0.0);
+  // small but real: the thesis's weakly weighted heading integral
+  CHECK(g.K_integral[2][2] == -3.47e-5);
+  // the rule is relative to each matrix: 1e-13 against 35.8 stays
+  const auto h = rig::sim::read_gains(rig::io::parse_json(head + R"("K_state":[[1,0,0,1,0,0],[0,1,0,0,1,0],[0,0,1,0,0,1]],)"
+                                                                 R"("K_integral":[[-35.8,0,0],[0,-35.8,0],[0,0,-1e-13]]})", "new.json"), 0.01);
+  CHECK(h.K_integral[2][2] == -1e-13);
+}
+
 TEST_CASE("scenario: unknown keys and bad values name their JSON path") {
   std::string msg;
   const auto sc = [](const std::string& text) { rig::sim::parse_scenario(text, "s.json"); };

@@ -10,6 +10,7 @@
 #include "rig/sim/airsat_model.hpp"
 #include "rig/sim/airsat_run.hpp"
 #include "rig/sim/gains.hpp"
+#include "rig/sim/reference.hpp"
 #include "rig/sim/scenario.hpp"
 #include "rig/traj/generate.hpp"
 
@@ -48,9 +49,10 @@ inline SimResult run_sim(const rigfw::LqiGains<double>& g, const std::string& re
   const sim::AirsatModel m = sim::load_airsat_model("airsat");
   std::istringstream in(ref_csv);
   io::CsvReader reader(in, "ref.csv");
+  const sim::Reference ref(reader);
   std::ostringstream out;
   SimResult r;
-  r.summary = sim::run_airsat(m, g, sc, opt, reader, out, "# test");
+  r.summary = sim::run_airsat(m, g, sc, opt, ref, out, "# test");
   std::istringstream back(out.str());
   r.log = io::read_table(back, "run.csv");
   return r;

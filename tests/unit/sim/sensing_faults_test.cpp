@@ -51,11 +51,14 @@ TEST_CASE("a valve stuck open pushes the body away; one stuck closed leaves its 
   CHECK(open.summary.max_position_error_m > 0.05);
   CHECK(open.col("x").back() > 0.05);
   // the -x valve is stuck closed and a steady +x-ward push... the board cannot pull back
-  const auto closed = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(20),
-                              rig::sim::parse_scenario(R"({"schema":"rig.scenario/1","events":[
+  const auto stuck_closed = rig::sim::parse_scenario(R"({"schema":"rig.scenario/1","events":[
                                 {"type":"valve_fault","t":0,"valve":"-x","mode":"stuck_closed"},
-                                {"type":"force","t":5,"f_world_N":[0.2,0]}]})", "s.json"));
+                                {"type":"force","t":5,"f_world_N":[0.2,0]}]})", "s.json");
+  const auto closed = run_sim(rig::test::thesis_gains(), rig::test::hold_zero(12), stuck_closed);
   CHECK(closed.col("x").back() > 0.5);
+  // held longer, the push carries the body beyond the envelope's position error: diverged
+  CHECK_THROWS_WITH_AS(run_sim(rig::test::thesis_gains(), rig::test::hold_zero(20), stuck_closed),
+                       doctest::Contains("position error"), rig::Error);
 }
 
 TEST_CASE("a push is rejected by the integral action") {

@@ -2,5 +2,9 @@ rig_add_unit_tests(sim
   ${CMAKE_CURRENT_LIST_DIR}/physics_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/airsat_run_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/input_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/sensing_faults_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/sensing_faults_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/reference_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_timeline_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/envelope_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_streams_test.cpp)
 target_compile_definitions(unit_sim PRIVATE RIG_SIM_FIXTURES="${CMAKE_CURRENT_LIST_DIR}/fixtures")

@@ -12,6 +12,7 @@ struct AirsatModel {
   double throat_diameter_m = 0, nozzles_per_valve = 0, gas_temperature_K = 0, gamma = 0, gas_constant = 0, ambient_pressure_Pa = 0;
   // valves (4.2.3, Figure 4.8)
   double pwm_period_s = 0, valve_min_duty = 0, valve_max_duty = 0, valve_filter_tau_s = 0;
+  double pwm_counts = 0; //!< steps of the board's PWM timer over a period: a command under half a step is none
   // gas (3.1.5, 3.1.6, Table 3.1)
   double tank_volume_m3 = 0, tank_pressure_Pa = 0, thruster_regulator_Pa = 0, bearing_regulator_Pa = 0;
   double bearing_flow_kg_s = 0; //!< all bearings together
@@ -26,6 +27,8 @@ struct AirsatModel {
   double mahony_kp = 0, mahony_ki = 0;
   // IMU (MPU-9250) and external tracker
   double gyro_noise_density = 0, gyro_bias_rad_s = 0, accel_noise_density = 0, accel_bias_m_s2 = 0, gravity_m_s2 = 0;
+  // envelope: beyond any of these the run has diverged (sim-run exits 1)
+  double envelope_position_error_m = 0, envelope_speed_m_s = 0, envelope_omega_rad_s = 0, envelope_wheel_speed_rad_s = 0;
   double tracker_position_noise_m = 0, tracker_heading_noise_rad = 0, tracker_velocity_noise_m_s = 0, tracker_omega_noise_rad_s = 0, tracker_latency_s = 0;
 
   //! Disk plus rotor: what the motor turns.

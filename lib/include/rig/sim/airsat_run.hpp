@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "rig/io/csv.hpp"
 #include "rig/sim/airsat_model.hpp"
+#include "rig/sim/reference.hpp"
 #include "rig/sim/scenario.hpp"
 #include "rigfw/lqi.hpp"
 
@@ -20,6 +20,7 @@ struct RunOptions {
   int log_every = 1;             //!< a log row every this many control ticks
   double settle_position_m = 0.005;
   double settle_heading_rad = 0.017453292519943295;
+  double max_time_s = 3600;      //!< a run that would simulate longer is refused before it starts
   std::optional<bool> cutoff;    //!< overrides the scenario's board.cutoff
 };
 
@@ -29,7 +30,7 @@ struct RunSummary {
   double duration_s = 0, running_s = 0;
   double max_position_error_m = 0, mean_position_error_m = 0;
   double max_heading_error_rad = 0, mean_heading_error_rad = 0;
-  double settle_time_s = 0;      //!< time into the run after which both errors stay in their bands
+  std::optional<double> settle_time_s; //!< time into the run after which both errors stay in their bands; none if they never do
   double gas_used_kg = 0, gas_left_kg = 0, time_left_s = 0;
   double motor_energy_J = 0;     //!< electrical energy drawn by the motor
   double max_motor_voltage_V = 0, max_motor_current_A = 0, max_motor_torque_Nm = 0, max_wheel_speed_rad_s = 0;
@@ -42,10 +43,11 @@ struct RunSummary {
   std::string final_state;
 };
 
-//! Runs the Airsat simulation on a reference stream; writes the log to `out` (held until the
-//! run has succeeded) and returns the summary.
+//! Runs the Airsat simulation on a reference read whole beforehand; writes the log to `out` and
+//! returns the summary. Too long a run fails before the first byte (65); a run that leaves the
+//! model's envelope or stops being finite fails (1) after its log, up to that tick, is written.
 RunSummary run_airsat(const AirsatModel& model, const rigfw::LqiGains<double>& gains, const Scenario& scenario,
-                      const RunOptions& options, io::CsvReader& reference, std::ostream& out, const std::string& provenance);
+                      const RunOptions& options, const Reference& reference, std::ostream& out, const std::string& provenance);
 
 //! Writes a summary as JSON.
 void write_summary(std::ostream& out, const RunSummary& s);

@@ -1,0 +1,42 @@
+#include "rig/sim/run_streams.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "rig/io/error.hpp"
+
+namespace rig::sim {
+
+namespace {
+
+enum class Clash { not_char_device, not_regular_file };
+
+// `path` names the file open on descriptor `fd` (same device and inode) and, of that kind, the
+// two uses clash: a summary over the log's file or pipe (not /dev/null or a terminal); gains
+// from the pipe or terminal the reference comes on (a regular file can be opened twice)
+bool same_file(const std::string& path, int fd, Clash clash) {
+  struct stat a {}, b {};
+  if (::stat(path.c_str(), &a) != 0 || ::fstat(fd, &b) != 0) return false;
+  if (clash == Clash::not_char_device && S_ISCHR(b.st_mode)) return false;
+  if (clash == Clash::not_regular_file && S_ISREG(b.st_mode)) return false;
+  return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+} // namespace
+
+void check_run_streams(const std::string& reference, const std::string& gains, const std::string& summary) {
+  // the summary after the log would be appended to the CSV (or, for the file itself, replace it)
+  if (summary == "-")
+    fail_usage("--summary -: standard output already carries the log; give the summary a file name (--summary run.json)");
+  if (!summary.empty() && same_file(summary, STDOUT_FILENO, Clash::not_char_device))
+    fail_usage(fmt::format("--summary {}: that is the file standard output writes the log to; give the summary a file of its own", summary));
+  // one reader of standard input
+  const bool ref_on_stdin = reference.empty() || reference == "-";
+  if (ref_on_stdin && (gains == "-" || same_file(gains, STDIN_FILENO, Clash::not_regular_file)))
+    fail_usage(fmt::format("--gains {} and the reference both read standard input: give the reference as a file argument "
+                           "(sim-run airsat --gains - ref.csv) or the gains as a file", gains));
+}
+
+} // namespace rig::sim
