@@ -178,7 +178,8 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
   const double least_duty = 0.5 / m.pwm_counts;
 
   for (std::int64_t n = 0;; ++n) {
-    const double t = static_cast<double>(n) * dt;
+    // a tick's time is its count times the period (the log's t), a step's its count times dt
+    const double t = n % steps_per_tick == 0 ? tl.time_s(n / steps_per_tick) : static_cast<double>(n) * dt;
     if (n % steps_per_tick == 0) {
       const std::int64_t tick = n / steps_per_tick;
       // scenario events that take effect at ticks: valve faults, serial lines, random forces
