@@ -91,8 +91,11 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
                       const Reference& ref, std::ostream& out, const std::string& provenance) {
   // the board ticks on physics step boundaries
   const double period = m.control_period_s;
+  // at most 1e9 steps a tick, so the count stays exact in an integer
+  if (!(opt.dt_s > 0) || !(period / opt.dt_s < 1e9 + 0.5))
+    fail_usage(fmt::format("--dt {} s must divide the board's control period {} s (at most 1e9 steps a period)", opt.dt_s, period));
   const auto steps_per_tick = static_cast<std::int64_t>(std::llround(period / opt.dt_s));
-  if (!(opt.dt_s > 0) || steps_per_tick < 1 || std::abs(static_cast<double>(steps_per_tick) * opt.dt_s - period) > 1e-9 * period)
+  if (steps_per_tick < 1 || std::abs(static_cast<double>(steps_per_tick) * opt.dt_s - period) > 1e-9 * period)
     fail_usage(fmt::format("--dt {} s must divide the board's control period {} s", opt.dt_s, period));
   const double dt = period / static_cast<double>(steps_per_tick);
   const RunTimeline tl = plan_run(m, sc, ref, opt.max_time_s);

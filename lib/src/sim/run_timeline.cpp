@@ -31,6 +31,8 @@ RunTimeline plan_run(const AirsatModel& m, const Scenario& sc, const Reference& 
                           io::number_for_message(ref.duration_s()), io::number_for_message(sc.hold_s), io::number_for_message(max_time_s)));
   };
   if (!(rough_s <= max_time_s + 2 * tl.period_s)) too_long(rough_s);
+  // and in ticks an integer holds exactly (2^53), whatever the bound
+  if (!(rough_s / tl.period_s < 9e15)) fail_data(fmt::format("the run would simulate {} s: more control ticks than can be counted", io::number_for_message(rough_s)));
 
   // start line, then the board's countdown on its millisecond clock (board_state.hpp)
   tl.start_tick = first_tick_at(sc.start_s, tl.period_s);

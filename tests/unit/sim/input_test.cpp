@@ -93,6 +93,9 @@ TEST_CASE("a physics step that does not divide the control period is a usage err
   rig::sim::RunOptions o;
   o.dt_s = 3e-3;
   CHECK(code_of([&] { rig::test::run_sim(rig::test::thesis_gains(), rig::test::hold_zero(1), rig::sim::Scenario{}, o); }) == Exit::usage);
+  // so small that the steps of a period would not count in an integer
+  o.dt_s = 1e-300;
+  CHECK(code_of([&] { rig::test::run_sim(rig::test::thesis_gains(), rig::test::hold_zero(1), rig::sim::Scenario{}, o); }) == Exit::usage);
 }
 
 // 1e-6: Octave's lqr is that far off on the weakly weighted heading integral (-3.47e-5)
