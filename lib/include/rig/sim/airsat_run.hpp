@@ -36,7 +36,7 @@ struct RunSummary {
   double max_motor_voltage_V = 0, max_motor_current_A = 0, max_motor_torque_Nm = 0, max_wheel_speed_rad_s = 0;
   std::uint64_t running_ticks = 0;
   std::uint64_t valve_saturated_ticks = 0;   //!< a valve commanded at 100 %
-  std::uint64_t valve_below_min_ticks = 0;   //!< a valve commanded below its minimum opening
+  std::uint64_t valve_below_min_ticks = 0;   //!< a valve commanded below its minimum opening (under half a PWM count is no command)
   std::uint64_t motor_duty_capped_ticks = 0; //!< wheel command at the 50 % duty cap
   std::uint64_t motor_voltage_limited_steps = 0; //!< physics steps with the driver at its supply voltage
   std::uint64_t motor_cutoff_ticks = 0;      //!< RUNNING ticks with the motor disabled by the cut-off
