@@ -53,7 +53,8 @@ struct Io {
 template <class S>
 struct Telemetry {
   rigfw::BoardState state = rigfw::BoardState::idle;
-  S t_run_s = S(0);         //!< time into the trajectory
+  uint32_t run_ticks = 0;   //!< control ticks into the trajectory
+  S t_run_s = S(0);         //!< time into the trajectory: run_ticks * period, never a running sum
   S x_est[6] = {};          //!< estimated x, y, theta, vx, vy, omega
   S x_ref[6] = {};          //!< reference at t_run_s
   S u_world[3] = {};        //!< LQI output: Fx, Fy (world), tau
@@ -85,7 +86,9 @@ class App {
         tel_.state = machine_.state;
       } else {
         control(io, ref);
-        tel_.t_run_s += config_.control_period_s;
+        // a count times the period: a float sum would drift by a tick within minutes
+        ++tel_.run_ticks;
+        tel_.t_run_s = S(tel_.run_ticks) * config_.control_period_s;
         return;
       }
     }
@@ -104,6 +107,7 @@ class App {
     if (after == rigfw::BoardState::running) {
       rigfw::lqi_reset(lqi_);
       rigfw::motor_reset(motor_);
+      tel_.run_ticks = 0;
       tel_.t_run_s = S(0);
     }
     if (after != rigfw::BoardState::running) actuators_off(io);

@@ -86,3 +86,20 @@ TEST_CASE("stop while running shuts every actuator and latches") {
   r.ticks(1);
   CHECK(r.app.state() == rigfw::BoardState::idle);
 }
+
+TEST_CASE("the run's time is its tick count times the period, also after many ticks") {
+  // the trajectory asks for t; the board's t must be k * period exactly (a running sum of 0.01
+  // drifts: after 9696 ticks it reads 96.9600000000127, and a reference's last sample may be
+  // skipped or not depending on rounding)
+  Rig r(config());
+  r.line.end_s = 200.0;
+  r.serial.send_line("start");
+  r.ticks(301);
+  REQUIRE(r.app.state() == rigfw::BoardState::running);
+  for (int k = 1; k <= 9696; ++k) {
+    r.ticks(1);
+    REQUIRE(r.app.telemetry().run_ticks == static_cast<uint32_t>(k + 1));
+  }
+  CHECK(r.app.telemetry().t_run_s == 9697 * 0.01);
+  CHECK(r.app.telemetry().t_run_s == 96.97);
+}
