@@ -24,7 +24,7 @@ Format parse_format(std::string_view text) {
 namespace {
 
 void write_preamble(io::CsvWriter& w, const ExportInfo& info) {
-  w.comments({}, info.provenance);
+  w.comments(info.comments, info.provenance);
   std::vector<std::string> names(sample_columns.begin(), sample_columns.end());
   w.header(names);
 }

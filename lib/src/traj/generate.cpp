@@ -37,8 +37,9 @@ Move path_move(PathPtr path, const ProfileLimits& limits) {
   return m;
 }
 
-std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, const std::string& in_name) {
-  if (o.points.empty()) return read_waypoints(in, in_name);
+std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, const std::string& in_name,
+                                std::vector<std::string>* comments) {
+  if (o.points.empty()) return read_waypoints(in, in_name, comments);
   // --points takes every word up to the next flag, so a file after the points lands among them
   // (--points 0,0 1,1 w.csv): a last word without a comma is that file, not a point
   const std::string& last = o.points.back();
@@ -96,7 +97,7 @@ Plan make_plan(const GenerateOptions& o, std::istream& in, const std::string& in
     }
   } else if (shape == "polyline") {
     // one move for a blended path; with sharp corners one rest-to-rest move per leg
-    const auto legs = make_polyline(waypoints(o, in, in_name), o.blend_radius_m);
+    const auto legs = make_polyline(waypoints(o, in, in_name, &plan.comments), o.blend_radius_m);
     for (std::size_t i = 0; i < legs.size(); ++i) {
       ProfileLimits l = o.limits;
       if (i > 0) l.v_start = 0;
@@ -140,7 +141,8 @@ int generate(const GenerateOptions& o, std::istream& in, const std::string& in_n
   if (format == Format::header) (void)io::CHeader(o.name.empty() ? "traj" : o.name, "trajectory", io::parse_c_scalar(o.scalar), o.precision, "--name");
   const Plan plan = make_plan(o, in, in_name);
   Sampler sampler(plan);
-  ExportInfo info{.provenance = provenance,
+  ExportInfo info{.comments = plan.comments,
+                  .provenance = provenance,
                   .shape = o.shape,
                   .period_s = plan.period_s,
                   .length_m = 0,

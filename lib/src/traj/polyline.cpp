@@ -76,11 +76,12 @@ std::vector<PathPtr> make_polyline(const std::vector<Waypoint>& pts, double r) {
   return {make_chain(std::move(pieces))};
 }
 
-std::vector<Waypoint> read_waypoints(std::istream& in, const std::string& name) {
+std::vector<Waypoint> read_waypoints(std::istream& in, const std::string& name, std::vector<std::string>* comments) {
   io::CsvReader reader(in, name);
   const std::size_t ix = reader.require("x"), iy = reader.require("y");
   std::vector<Waypoint> out;
   while (reader.next()) out.push_back({Vec2(reader[ix], reader[iy]), reader.where(ix)});
+  if (comments != nullptr) comments->insert(comments->end(), reader.comments().begin(), reader.comments().end());
   if (out.size() < 2) fail_data(fmt::format("a polyline needs at least two waypoints; the table has {} rows", out.size()), Where{name});
   return out;
 }

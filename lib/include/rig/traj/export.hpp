@@ -3,6 +3,7 @@
 #include <iosfwd>
 #include <span>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "rig/traj/profile.hpp"
@@ -17,6 +18,7 @@ Format parse_format(std::string_view text);
 
 //! What the outputs say about a trajectory besides its samples.
 struct ExportInfo {
+  std::vector<std::string> comments; //!< comment lines received (a waypoint table's), carried through
   std::string provenance;  //!< "# gen-trajectory 0.1.0 ..." line
   std::string shape;       //!< subcommand
   double period_s = 0;

@@ -22,7 +22,8 @@ struct Waypoint {
 //! data error at that waypoint.
 std::vector<PathPtr> make_polyline(const std::vector<Waypoint>& points, double blend_radius_m);
 
-//! Reads waypoints from a CSV table with columns x and y (other columns are ignored).
-std::vector<Waypoint> read_waypoints(std::istream& in, const std::string& name);
+//! Reads waypoints from a CSV table with columns x and y (other columns are ignored); its
+//! comment lines are added to `comments`, to be carried into the output.
+std::vector<Waypoint> read_waypoints(std::istream& in, const std::string& name, std::vector<std::string>* comments = nullptr);
 
 } // namespace rig::traj

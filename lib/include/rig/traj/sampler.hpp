@@ -2,6 +2,7 @@
 // A trajectory plan (moves along paths, turns in place, holds) and its sampling at a period.
 #include <array>
 #include <cstddef>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -39,6 +40,7 @@ struct Plan {
   double start_theta_rad = 0;
   double period_s = 0.1;    //!< > 0
   double duration_s = 0;    //!< total time; the end pose is held up to it (0: motion time)
+  std::vector<std::string> comments; //!< comment lines of the input (waypoints), carried through
 };
 
 //! Streams the samples of a plan: t = k * period for k = 0, 1, ... up to the end of the
