@@ -99,7 +99,7 @@ std::filesystem::path find_model(const std::string& name_or_path) {
     }
   }
   throw Error(Exit::no_input, fmt::format("cannot find model '{}': not a file, nor a model in share/rig ($RIG_SHARE, {})",
-                                          name_or_path, RIG_INSTALL_SHARE_DIR));
+                                          clip_text(name_or_path, 100), RIG_INSTALL_SHARE_DIR));
 }
 
 } // namespace rig::io
