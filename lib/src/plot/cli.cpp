@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "rig/io/flag_checks.hpp"
+
 namespace rig::plot {
 
 namespace {
@@ -33,6 +35,36 @@ bool read_number(std::string_view s, double& v) {
   return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
 }
 
+// the page's sides, in CSS pixels
+constexpr double side_min = 100, side_max = 20000;
+
+// --size WxH: two numbers, each a side in pixels
+CLI::Validator size_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto x = text.find('x');
+        if (x == std::string::npos)
+          return fmt::format("'{}' is not WIDTHxHEIGHT: expected pixels such as 800x600", io::clip_text(text));
+        const auto side = io::number_between(side_min, side_max);
+        std::string w = text.substr(0, x), h = text.substr(x + 1);
+        if (auto why = side(w); !why.empty()) return "width " + why;
+        if (auto why = side(h); !why.empty()) return "height " + why;
+        return {};
+      },
+      "WxH", "size_check");
+}
+
+// --hline VALUE[:LABEL]: the value a finite number
+CLI::Validator hline_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::string value = text.substr(0, text.find(':'));
+        if (auto why = io::finite_number()(value); !why.empty()) return why + ", optionally followed by :LABEL";
+        return {};
+      },
+      "VALUE[:LABEL]", "hline_check");
+}
+
 } // namespace
 
 void add_options(CLI::App& app, CommandLine& cl) {
@@ -49,13 +81,18 @@ void add_options(CLI::App& app, CommandLine& cl) {
   app.add_option("--events", cl.plot.events, "mark where this (state) column changes value")->type_name("COL");
   app.add_option("--hline", cl.hlines, "a horizontal line in the panel named last before it (repeatable)")
       ->type_name("VALUE[:LABEL]")
+      ->check(hline_check())
       ->allow_extra_args(false);
   app.add_option("--label", cl.plot.labels, "legend name of each input file in turn (default: its file name)")
       ->type_name("TEXT")
       ->allow_extra_args(false);
   app.add_option("--title", cl.plot.title, "title above the plot")->type_name("TEXT");
-  app.add_option("--size", cl.size, "picture size in CSS pixels, 1/96 in (default 800x600)")->type_name("WxH");
-  app.add_option("--dpi", cl.output.page.dpi, "PNG resolution: 96 is one pixel per CSS pixel (default 96)")->type_name("DPI");
+  app.add_option("--size", cl.size, "picture size in CSS pixels, 1/96 in, 100 to 20000 each way (default 800x600)")
+      ->type_name("WxH")
+      ->check(size_check());
+  app.add_option("--dpi", cl.output.page.dpi, "PNG resolution, 10 to 2400: 96 is one pixel per CSS pixel (default 96)")
+      ->type_name("DPI")
+      ->check(io::number_between(10, 2400));
   app.footer(R"(Examples:
   log-plot --y x,y,theta -o pose.png run.csv       three series against t
   log-plot --xy x,y --xy x_ref,y_ref run.csv > path.svg

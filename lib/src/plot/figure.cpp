@@ -1,4 +1,5 @@
-// The series palette (figure.hpp): ten colours that stay apart on white and in print.
+// The series palette (figure.hpp): ten colours that stay apart on white and in print, and the
+// dashes that tell series apart past ten.
 #include "rig/plot/figure.hpp"
 
 #include <array>
@@ -19,6 +20,12 @@ Color palette(std::size_t k) {
       {0.090, 0.745, 0.812}, // cyan
   }};
   return colors[k % colors.size()];
+}
+
+Dash dash_of(std::size_t k, bool reference) {
+  if (reference) return Dash::dashed;
+  static constexpr std::array<Dash, 3> cycle{Dash::solid, Dash::dotted, Dash::dash_dot};
+  return cycle[(k / 10) % cycle.size()];
 }
 
 } // namespace rig::plot

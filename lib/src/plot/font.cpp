@@ -120,6 +120,7 @@ constexpr GlyphSource glyph_sources[] = {
     {U'\u00b5', 8, "0,-3 0,7/0,1 1,0 4,0 6,2/6,7 6,0"}, // micro sign
     {U'\u00b7', 3, "0,4 1,4 1,5 0,5 0,4"},                     // middle dot
     {U'\u2212', 7, "0,5 5,5"},                     // minus sign
+    {U'\u2026', 9, "0,0 1,0 1,1 0,1 0,0/3,0 4,0 4,1 3,1 3,0/6,0 7,0 7,1 6,1 6,0"}, // ellipsis
 };
 
 // the box drawn for characters the font lacks
@@ -198,6 +199,23 @@ std::vector<Stroke> text_strokes(std::string_view utf8) {
     x += g.advance;
   }
   return out;
+}
+
+std::string fit_text_em(std::string_view utf8, double max_em) {
+  if (text_width_em(utf8) <= max_em) return std::string(utf8);
+  const std::string_view ellipsis = "\u2026";
+  const double room = max_em - text_width_em(ellipsis);
+  if (room < 0) return "";
+  // the longest run of whole characters from the start that leaves room for the ellipsis
+  std::size_t cut = 0;
+  int units = 0;
+  for (std::size_t i = 0; i < utf8.size();) {
+    units += glyph(next_code(utf8, i)).advance;
+    if (units * unit_em > room) break;
+    cut = i;
+  }
+  while (cut > 0 && utf8[cut - 1] == ' ') --cut; // no space before the ellipsis
+  return std::string(utf8.substr(0, cut)) + std::string(ellipsis);
 }
 
 } // namespace rig::plot

@@ -1,11 +1,12 @@
 // The layout of a figure (render.hpp): data ranges, margins that fit the tick labels, stacked
-// panels sharing x, and equal scale for paths.
+// panels sharing x, equal scale for paths, rows of event labels, texts cut to their places.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "style.hpp"
 #include "rig/plot/font.hpp"
+#include "rig/plot/label_rows.hpp"
 #include "rig/plot/render.hpp"
 
 namespace rig::plot {
@@ -28,9 +29,11 @@ void take_all(Range& r, bool& any, const Values& values) {
 
 double widest_label(const Ticks& ticks, double font) {
   double w = 0;
-  for (double v : ticks.values) w = std::max(w, text_width_em(tick_label(v, ticks.step)) * font);
+  for (const auto& l : tick_labels(ticks)) w = std::max(w, text_width_em(l) * font);
   return w;
 }
+
+std::string fit(std::string_view text, double size, double max_px) { return fit_text_em(text, max_px / size); }
 
 // stretch the shorter range so that one unit is as long on both axes, about its middle
 void equalize(Range& x, Range& y, double w, double h) {
@@ -40,9 +43,8 @@ void equalize(Range& x, Range& y, double w, double h) {
   y = {ym - u * h / 2, ym + u * h / 2};
 }
 
-} // namespace
-
-std::vector<PanelLayout> layout(const Figure& figure, const Page& page) {
+// the panels' ranges, ticks and plot areas, below `top`
+std::vector<PanelLayout> panels_below(const Figure& figure, const Page& page, double top) {
   std::vector<PanelLayout> out(figure.panels.size());
   if (out.empty()) return out;
   const bool paths = std::any_of(figure.panels.begin(), figure.panels.end(), [](const Panel& p) { return p.equal_scale; });
@@ -63,10 +65,7 @@ std::vector<PanelLayout> layout(const Figure& figure, const Page& page) {
     out[i].y = padded(y, style::data_pad);
   }
 
-  // vertical: title, event labels, panels, x tick labels and x label
-  double top = style::pad;
-  if (!figure.title.empty()) top += style::title_font + 10;
-  if (!figure.events.empty()) top += style::event_band;
+  // vertical: panels, x tick labels and x label
   const double bottom = style::pad + style::label_font + 10 + style::tick_font + style::tick_length + 6;
   const double n = static_cast<double>(out.size());
   const double h = std::max(10.0, (page.height_px - top - bottom - style::panel_gap * (n - 1)) / n);
@@ -96,6 +95,48 @@ std::vector<PanelLayout> layout(const Figure& figure, const Page& page) {
     out[i].y_ticks = nice_ticks(out[i].y, h / 25);
   }
   for (auto& p : out) p.x_ticks = nice_ticks(p.x, w / 80);
+  return out;
+}
+
+// the event labels in rows above the top panel, each at most half the plot wide
+std::vector<EventLabelLayout> event_labels(const Figure& figure, const PanelLayout& top, int& rows) {
+  std::vector<std::string> texts;
+  std::vector<LabelWant> wants;
+  for (const auto& e : figure.events) {
+    texts.push_back(fit(e.label, style::marker_font, top.plot.w / 2));
+    wants.push_back({top.px(e.x), text_width_em(texts.back()) * style::marker_font});
+  }
+  const auto places = place_labels(wants, top.plot.x, top.plot.x + top.plot.w, style::event_rows, 3);
+  rows = rows_used(places);
+  std::vector<EventLabelLayout> out;
+  for (std::size_t i = 0; i < places.size(); ++i)
+    if (places[i].row >= 0 && !texts[i].empty())
+      out.push_back({i, texts[i], places[i].left, top.plot.y - 4 - places[i].row * style::event_band});
+  return out;
+}
+
+} // namespace
+
+FigureLayout layout(const Figure& figure, const Page& page) {
+  FigureLayout out;
+  // vertical: title, rows of event labels (as many as the labels need), then the panels
+  const double title_h = figure.title.empty() ? 0 : style::title_font + 10;
+  int rows = figure.events.empty() ? 0 : 1;
+  for (;;) {
+    out.panels = panels_below(figure, page, style::pad + title_h + rows * style::event_band);
+    if (out.panels.empty() || figure.events.empty()) break;
+    int used = 0;
+    out.event_labels = event_labels(figure, out.panels.front(), used);
+    if (used <= rows) break;
+    rows = used;
+  }
+  for (std::size_t i = 0; i < out.panels.size(); ++i) {
+    auto& p = out.panels[i];
+    p.y_label = fit(figure.panels[i].y_label, style::label_font, p.plot.h);
+    p.legend = legend_layout(figure.panels[i], p);
+  }
+  out.title = fit(figure.title, style::title_font, page.width_px - 2 * style::pad);
+  out.x_label = out.panels.empty() ? figure.x_label : fit(figure.x_label, style::label_font, out.panels.back().plot.w);
   return out;
 }
 

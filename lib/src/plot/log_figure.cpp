@@ -33,7 +33,7 @@ std::string x_column(const PlotOptions& o, const std::vector<std::string>& heade
   return std::find(header.begin(), header.end(), "t") != header.end() ? "t" : "";
 }
 
-// the panels: as given, or every column but x and the events in one
+// the panels: as given, or every column but x and the events (default_panels)
 std::vector<std::vector<std::string>> panel_columns(const PlotOptions& o, const std::vector<std::string>& header) {
   if (!o.panels.empty()) return o.panels;
   const std::string x = x_column(o, header);
@@ -41,10 +41,53 @@ std::vector<std::vector<std::string>> panel_columns(const PlotOptions& o, const 
   for (const auto& c : header)
     if (c != x && c != o.events) all.push_back(c);
   if (all.empty()) fail_data(fmt::format("nothing to plot: the log has no column besides '{}'", x.empty() ? header.front() : x));
-  return {all};
+  return default_panels(all);
+}
+
+// columns cut into `parts` runs of nearly equal length, in order
+void cut(const std::vector<std::string>& columns, std::size_t parts, std::vector<std::vector<std::string>>& out) {
+  for (std::size_t k = 0, from = 0; k < parts; ++k) {
+    const std::size_t to = columns.size() * (k + 1) / parts;
+    out.emplace_back(columns.begin() + static_cast<std::ptrdiff_t>(from), columns.begin() + static_cast<std::ptrdiff_t>(to));
+    from = to;
+  }
 }
 
 } // namespace
+
+std::vector<std::vector<std::string>> default_panels(const std::vector<std::string>& columns) {
+  if (columns.size() <= panel_columns_max) return {columns};
+  // so many that at most panels_max panels take them: more columns per panel past that
+  const std::size_t per = std::max(panel_columns_max, (columns.size() + panels_max - 1) / panels_max);
+  // the columns grouped by unit, in the order the units first come
+  std::vector<std::string> units;
+  std::vector<std::vector<std::string>> groups;
+  for (const auto& c : columns) {
+    const std::string u = unit_of(c);
+    const auto at = static_cast<std::size_t>(std::find(units.begin(), units.end(), u) - units.begin());
+    if (at == units.size()) units.push_back(u), groups.emplace_back();
+    groups[at].push_back(c);
+  }
+  // each group cut into nearly equal panels of at most `per`; neighbours that fit together merge
+  std::vector<std::vector<std::string>> out;
+  bool last_whole = false; // the last panel holds a whole group, open to the next
+  for (const auto& g : groups) {
+    const std::size_t parts = (g.size() + per - 1) / per;
+    if (parts == 1 && last_whole && out.back().size() + g.size() <= per) {
+      out.back().insert(out.back().end(), g.begin(), g.end());
+      continue;
+    }
+    cut(g, parts, out);
+    last_whole = parts == 1;
+  }
+  if (out.size() <= panels_max) return out;
+  // too many units to keep apart: the columns, in unit order, cut into nearly equal panels
+  std::vector<std::string> ordered;
+  for (const auto& p : out) ordered.insert(ordered.end(), p.begin(), p.end());
+  out.clear();
+  cut(ordered, (ordered.size() + per - 1) / per, out);
+  return out;
+}
 
 std::vector<std::string> needed_columns(const PlotOptions& o, const std::vector<std::string>& header) {
   std::vector<std::string> out;
@@ -80,8 +123,9 @@ Figure build_figure(const PlotOptions& o, const std::vector<Log>& logs) {
     std::vector<std::string> xs, ys;
     for (const auto& log : logs) {
       for (const auto& p : o.paths) {
+        const std::size_t k = panel.series.size();
         panel.series.push_back({label(log, fmt::format("{}, {}", p.x, p.y), o.paths.size() == 1), column(log, p.x),
-                                column(log, p.y), palette(panel.series.size()), is_reference(p.x) || is_reference(p.y)});
+                                column(log, p.y), palette(k), dash_of(k, is_reference(p.x) || is_reference(p.y))});
         xs.push_back(p.x);
         ys.push_back(p.y);
       }
@@ -98,9 +142,11 @@ Figure build_figure(const PlotOptions& o, const std::vector<Log>& logs) {
     for (const auto& cols : panel_columns(o, logs.front().columns)) {
       Panel panel;
       for (std::size_t li = 0; li < logs.size(); ++li)
-        for (const auto& c : cols)
-          panel.series.push_back({label(logs[li], c, cols.size() == 1), xv[li], column(logs[li], c), palette(panel.series.size()),
-                                  is_reference(c)});
+        for (const auto& c : cols) {
+          const std::size_t k = panel.series.size();
+          panel.series.push_back(
+              {label(logs[li], c, cols.size() == 1), xv[li], column(logs[li], c), palette(k), dash_of(k, is_reference(c))});
+        }
       panel.y_label = axis_label(cols);
       f.panels.push_back(std::move(panel));
     }

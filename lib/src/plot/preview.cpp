@@ -19,6 +19,12 @@ namespace {
 
 constexpr int label_width = 10; // y range labels
 
+// the ends of a range as labels of one axis, to a tenth of a nice step of a quarter span
+std::vector<std::string> range_labels(Range r) {
+  const double step = nice_step(r.span() / 4) / 10;
+  return tick_labels({step, {std::round(r.lo / step) * step, std::round(r.hi / step) * step}});
+}
+
 // a canvas of braille cells; each dot one bit, each cell the colour of the last series on it
 struct Canvas {
   int cols, rows;
@@ -133,9 +139,9 @@ std::string preview(const Figure& f, const TextPage& page) {
     std::string legend = panel.y_label;
     for (const auto& s : panel.series) legend += "  " + paint("━━", s.color, page.color) + " " + s.label;
     out += legend + "\n";
-    const double step = nice_step(y.span() / 4);
+    const auto y_ends = range_labels(y);
     for (int r = 0; r < rows; ++r) {
-      std::string label = r == 0 ? tick_label(y.hi, step / 10) : r == rows - 1 ? tick_label(y.lo, step / 10) : "";
+      std::string label = r == 0 ? y_ends[1] : r == rows - 1 ? y_ends[0] : "";
       out += fit(label, label_width - 1, true) + " " + (r == 0 || r == rows - 1 ? "┤" : "│");
       // cells in runs of one colour, each run painted once
       std::string run;
@@ -159,8 +165,8 @@ std::string preview(const Figure& f, const TextPage& page) {
   out += std::string(label_width, ' ') + "└";
   for (int c = 0; c < cols; ++c) out += "─";
   out += "\n";
-  const double step = nice_step(x.span() / 4) / 10;
-  const std::string lo = tick_label(x.lo, step), hi = tick_label(x.hi, step);
+  const auto x_ends = range_labels(x);
+  const std::string &lo = x_ends[0], &hi = x_ends[1];
   const int middle = cols - length(lo) - length(hi);
   const std::string name = length(f.x_label) < middle - 2 ? f.x_label : "";
   const int left_gap = (middle - length(name)) / 2;

@@ -39,6 +39,29 @@ void dashes(cairo_t* cr, double on, double off) {
   cairo_set_dash(cr, d, 2, 0);
 }
 
+// a series' dash pattern (round caps make a zero-length dash a dot)
+void set_dash(cairo_t* cr, Dash dash) {
+  switch (dash) {
+    case Dash::solid: cairo_set_dash(cr, nullptr, 0, 0); return;
+    case Dash::dashed: dashes(cr, 6, 4); return;
+    case Dash::dotted: dashes(cr, 0, 4); return;
+    case Dash::dash_dot: {
+      const double d[] = {7, 3, 0, 3};
+      cairo_set_dash(cr, d, 4, 0);
+      return;
+    }
+  }
+}
+
+// a series' stroke: its colour and dash, round ends
+void series_pen(cairo_t* cr, const Series& s) {
+  set_color(cr, s.color);
+  cairo_set_line_width(cr, style::line_width);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  set_dash(cr, s.dash);
+}
+
 // grid lines at the ticks
 void draw_grid(cairo_t* cr, const PanelLayout& p, double scale) {
   for (double v : p.x_ticks.values) line(cr, crisp(p.px(v), scale), p.plot.y, crisp(p.px(v), scale), p.plot.y + p.plot.h);
@@ -48,23 +71,23 @@ void draw_grid(cairo_t* cr, const PanelLayout& p, double scale) {
   cairo_stroke(cr);
 }
 
-// one series: its points reduced to what each device pixel column shows
+// one series: its points reduced to what each device pixel column shows; a series that comes
+// down to one point (a one-row log) shows as a marker
 void draw_series(cairo_t* cr, const Series& s, const PanelLayout& p, double scale) {
-  if (!s.x || !s.y || s.x->empty()) return;
+  if (!s.x || !s.y || s.x->empty() || s.y->empty()) return;
   const PixelMap map{p.x.lo, p.plot.x * scale, p.plot.w / p.x.span() * scale,
                      p.y.hi, p.plot.y * scale, -p.plot.h / p.y.span() * scale};
   const auto points = decimate(*s.x, *s.y, map);
   cairo_new_path(cr);
+  if (points.size() == 1) {
+    cairo_arc(cr, points[0].x / scale, points[0].y / scale, style::marker_radius, 0, 2 * std::numbers::pi);
+    set_color(cr, s.color);
+    cairo_fill(cr);
+    return;
+  }
   cairo_move_to(cr, points[0].x / scale, points[0].y / scale);
   for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr, points[i].x / scale, points[i].y / scale);
-  // a single point shows as a dot
-  if (points.size() == 1) cairo_rel_line_to(cr, 0, 0);
-  set_color(cr, s.color);
-  cairo_set_line_width(cr, style::line_width);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  if (s.dashed) dashes(cr, 6, 4);
-  else cairo_set_dash(cr, nullptr, 0, 0);
+  series_pen(cr, s);
   cairo_stroke(cr);
 }
 
@@ -76,7 +99,8 @@ void draw_hlines(cairo_t* cr, const Panel& panel, const PanelLayout& p, double s
     cairo_set_line_width(cr, 1);
     dashes(cr, 5, 3);
     cairo_stroke(cr);
-    draw_text(cr, h.label, p.plot.x + p.plot.w - 4, y - 4, style::marker_font, HAlign::right, VAlign::baseline, style::limit);
+    const std::string label = fit_text_em(h.label, (p.plot.w - 8) / style::marker_font);
+    draw_text(cr, label, p.plot.x + p.plot.w - 4, y - 4, style::marker_font, HAlign::right, VAlign::baseline, style::limit);
   }
 }
 
@@ -93,15 +117,20 @@ void draw_event_lines(cairo_t* cr, const Figure& f, const PanelLayout& p, double
   cairo_stroke(cr);
 }
 
-// their labels above the top panel, each where it does not overlap the one before
-void draw_event_labels(cairo_t* cr, const Figure& f, const PanelLayout& top) {
-  double free_from = -1e300;
-  for (const auto& e : f.events) {
-    const double x = top.px(e.x);
-    if (x < free_from) continue;
-    draw_text(cr, e.label, x + 2, top.plot.y - 4, style::marker_font, HAlign::left, VAlign::baseline, style::marker);
-    free_from = x + 2 + text_width(e.label, style::marker_font) + 6;
+// their labels in rows above the top panel, each marker's line carried up to its label's row
+void draw_event_labels(cairo_t* cr, const Figure& f, const FigureLayout& l, double scale) {
+  const auto& top = l.panels.front();
+  for (const auto& e : l.event_labels) {
+    if (e.baseline >= top.plot.y - 5) continue; // the first row needs no leader
+    const double x = crisp(top.px(f.events[e.event].x), scale);
+    line(cr, x, top.plot.y, x, e.baseline + 2);
   }
+  set_color(cr, style::marker);
+  cairo_set_line_width(cr, 1);
+  dashes(cr, 1, 2);
+  cairo_stroke(cr);
+  for (const auto& e : l.event_labels)
+    draw_text(cr, e.text, e.x, e.baseline, style::marker_font, HAlign::left, VAlign::baseline, style::marker);
 }
 
 // frame, tick marks, tick labels (x only under the bottom panel)
@@ -115,64 +144,51 @@ void draw_axes(cairo_t* cr, const PanelLayout& p, bool bottom, double scale) {
   cairo_set_line_width(cr, 1);
   cairo_set_dash(cr, nullptr, 0, 0);
   cairo_stroke(cr);
-  for (double v : p.y_ticks.values)
-    draw_text(cr, tick_label(v, p.y_ticks.step), x0 - style::tick_length - 4, p.py(v), style::tick_font, HAlign::right,
+  const auto y_labels = tick_labels(p.y_ticks);
+  for (std::size_t i = 0; i < y_labels.size(); ++i)
+    draw_text(cr, y_labels[i], x0 - style::tick_length - 4, p.py(p.y_ticks.values[i]), style::tick_font, HAlign::right,
               VAlign::middle, style::ink);
   if (!bottom) return;
-  for (double v : p.x_ticks.values)
-    draw_text(cr, tick_label(v, p.x_ticks.step), p.px(v), y1 + style::tick_length + 4, style::tick_font, HAlign::center,
+  const auto x_labels = tick_labels(p.x_ticks);
+  for (std::size_t i = 0; i < x_labels.size(); ++i)
+    draw_text(cr, x_labels[i], p.px(p.x_ticks.values[i]), y1 + style::tick_length + 4, style::tick_font, HAlign::center,
               VAlign::top, style::ink);
 }
 
-// the legend box in a corner of the plot area
-void draw_legend(cairo_t* cr, const Panel& panel, const PanelLayout& p) {
-  if (!panel.legend || panel.series.size() < 2) return;
-  const double row = style::tick_font + 5, sample = 22, gap = 6, inner = 6;
-  double widest = 0;
-  for (const auto& s : panel.series) widest = std::max(widest, text_width(s.label, style::tick_font));
-  const double w = inner + sample + gap + widest + inner;
-  const double h = inner + row * static_cast<double>(panel.series.size()) - 5 + inner;
-  // the corner where the box hides the fewest points (top right first, on a tie)
-  double x = 0, y = 0;
-  std::size_t fewest = SIZE_MAX;
-  for (int corner = 0; corner < 4; ++corner) {
-    const double cx = corner % 2 == 0 ? p.plot.x + p.plot.w - w - 8 : p.plot.x + 8;
-    const double cy = corner < 2 ? p.plot.y + 8 : p.plot.y + p.plot.h - h - 8;
-    std::size_t hidden = 0;
-    for (const auto& s : panel.series) {
-      if (!s.x || !s.y) continue;
-      const std::size_t n = std::min(s.x->size(), s.y->size()), stride = std::max<std::size_t>(1, n / 4000);
-      for (std::size_t i = 0; i < n; i += stride) {
-        const double px = p.px((*s.x)[i]), py = p.py((*s.y)[i]);
-        hidden += px >= cx && px <= cx + w && py >= cy && py <= cy + h;
-      }
-    }
-    if (hidden < fewest) fewest = hidden, x = cx, y = cy;
-  }
-  cairo_rectangle(cr, x, y, w, h);
+// the legend box as laid out: a line sample and a label per place, column by column
+void draw_legend(cairo_t* cr, const Panel& panel, const LegendLayout& l) {
+  if (l.box.w <= 0) return;
+  cairo_rectangle(cr, l.box.x, l.box.y, l.box.w, l.box.h);
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
   cairo_fill_preserve(cr);
   set_color(cr, style::grid);
   cairo_set_line_width(cr, 1);
   cairo_set_dash(cr, nullptr, 0, 0);
   cairo_stroke(cr);
-  for (std::size_t i = 0; i < panel.series.size(); ++i) {
-    const auto& s = panel.series[i];
-    const double cy = y + inner + row * static_cast<double>(i) + style::tick_font * 0.35;
-    line(cr, x + inner, cy, x + inner + sample, cy);
-    set_color(cr, s.color);
-    cairo_set_line_width(cr, style::line_width);
-    if (s.dashed) dashes(cr, 6, 4);
-    else cairo_set_dash(cr, nullptr, 0, 0);
+  using namespace style;
+  auto place = [&](std::size_t i, double& x, double& cy) {
+    x = l.box.x + legend_inner + l.column_w * static_cast<double>(i / static_cast<std::size_t>(l.rows));
+    cy = l.box.y + legend_inner + legend_row * static_cast<double>(i % static_cast<std::size_t>(l.rows)) + tick_font * 0.35;
+  };
+  double x = 0, cy = 0;
+  for (std::size_t i = 0; i < l.series.size(); ++i) {
+    const auto& s = panel.series[l.series[i]];
+    place(i, x, cy);
+    line(cr, x, cy, x + legend_sample, cy);
+    series_pen(cr, s);
     cairo_stroke(cr);
-    draw_text(cr, s.label, x + inner + sample + gap, cy, style::tick_font, HAlign::left, VAlign::middle, style::ink);
+    draw_text(cr, l.labels[i], x + legend_sample + legend_gap, cy, tick_font, HAlign::left, VAlign::middle, ink);
   }
+  if (l.more == 0) return;
+  place(l.series.size(), x, cy);
+  draw_text(cr, fmt::format("+{} more", l.more), x, cy, tick_font, HAlign::left, VAlign::middle, ink);
 }
 
 void draw(cairo_t* cr, const Figure& f, const Page& page, double scale) {
   set_color(cr, style::background);
   cairo_paint(cr);
-  const auto panels = layout(f, page);
+  const FigureLayout l = layout(f, page);
+  const auto& panels = l.panels;
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const auto& panel = f.panels[i];
     const auto& p = panels[i];
@@ -185,18 +201,18 @@ void draw(cairo_t* cr, const Figure& f, const Page& page, double scale) {
     cairo_restore(cr);
     draw_hlines(cr, panel, p, scale);
     draw_axes(cr, p, i + 1 == panels.size(), scale);
-    draw_text(cr, panel.y_label, style::pad + style::label_font * cap_height_em, p.plot.y + p.plot.h / 2, style::label_font,
+    draw_text(cr, p.y_label, style::pad + style::label_font * cap_height_em, p.plot.y + p.plot.h / 2, style::label_font,
               HAlign::center, VAlign::baseline, style::ink, -std::numbers::pi / 2);
   }
   // legends over everything in their panel
-  for (std::size_t i = 0; i < panels.size(); ++i) draw_legend(cr, f.panels[i], panels[i]);
+  for (std::size_t i = 0; i < panels.size(); ++i) draw_legend(cr, f.panels[i], panels[i].legend);
   if (panels.empty()) return;
-  if (!f.events.empty()) draw_event_labels(cr, f, panels.front());
+  if (!f.events.empty()) draw_event_labels(cr, f, l, scale);
   const auto& last = panels.back();
-  draw_text(cr, f.x_label, last.plot.x + last.plot.w / 2, page.height_px - style::pad - 3, style::label_font, HAlign::center,
+  draw_text(cr, l.x_label, last.plot.x + last.plot.w / 2, page.height_px - style::pad - 3, style::label_font, HAlign::center,
             VAlign::baseline, style::ink);
-  if (!f.title.empty())
-    draw_text(cr, f.title, page.width_px / 2, style::pad, style::title_font, HAlign::center, VAlign::top, style::ink);
+  if (!l.title.empty())
+    draw_text(cr, l.title, page.width_px / 2, style::pad, style::title_font, HAlign::center, VAlign::top, style::ink);
 }
 
 cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {

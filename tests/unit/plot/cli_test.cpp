@@ -56,15 +56,30 @@ TEST_CASE("--xy pairs, --size and --dpi") {
   CHECK(cl.output.page.dpi == 150);
 }
 
+TEST_CASE("the numbers of --size, --dpi and --hline at the ends of their ranges are taken") {
+  const auto cl = parse({"--size", "100x20000", "--dpi", "2400", "--hline", "-1e300:low"});
+  CHECK(cl.output.page.width_px == 100);
+  CHECK(cl.output.page.height_px == 20000);
+  CHECK(cl.output.page.dpi == 2400);
+  CHECK(cl.plot.hlines.at(0).second.y == -1e300);
+  CHECK(parse({"--dpi", "10"}).output.page.dpi == 10);
+}
+
 TEST_CASE("bad values are usage errors") {
   for (const auto& args : std::vector<std::vector<std::string>>{
-           {"--size", "640"}, {"--size", "ax480"}, {"--hline", "high"}, {"--xy", "x"}, {"--xy", "x,y,z"}, {"--y", "x,,y"}}) {
+           {"--size", "640"}, {"--size", "ax480"}, {"--hline", "high"}, {"--xy", "x"}, {"--xy", "x,y,z"}, {"--y", "x,,y"},
+           {"--size", "800xinf"}, {"--size", "nanx600"}, {"--size", "99x600"}, {"--size", "800x20001"}, {"--size", "1e400x600"},
+           {"--dpi", "nan"}, {"--dpi", "0"}, {"--dpi", "-96"}, {"--dpi", "1e400"}, {"--dpi", "2401"}, {"--dpi", "inf"},
+           {"--hline", "inf"}, {"--hline", "nan:limit"}, {"--hline", "1e999:big"}, {"--hline", ":label"}}) {
     INFO(args[0] << " " << args[1]);
     try {
       parse(args);
       FAIL("accepted");
     } catch (const rig::Error& e) {
       CHECK(e.code() == rig::Exit::usage);
+    } catch (const CLI::ParseError& e) {
+      // a flag's check failed in CLI11: a usage error too (run_program exits 2), naming the flag
+      CHECK(std::string(e.what()).find(args[0]) != std::string::npos);
     }
   }
 }

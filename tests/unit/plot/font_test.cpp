@@ -37,3 +37,23 @@ TEST_CASE("text advances glyph by glyph; unit signs are in the font") {
     CHECK(text_strokes(s) != text_strokes("\x01"));
   }
 }
+
+TEST_CASE("fit_text_em keeps text that fits and cuts the rest after a whole character, with an ellipsis") {
+  const std::string text = "theta_ref, omega_ref [rad/s]; torque [N\u00b7m]";
+  CHECK(fit_text_em(text, text_width_em(text)) == text);
+  CHECK(fit_text_em("", 0) == "");
+  CHECK(fit_text_em(text, 0.1) == ""); // not even the ellipsis fits
+  for (double max = 0.5; max < text_width_em(text); max += 0.37) {
+    const std::string cut = fit_text_em(text, max);
+    INFO("max " << max << " cut '" << cut << "'");
+    CHECK(text_width_em(cut) <= max + 1e-12);
+    REQUIRE(cut.size() >= 3);
+    CHECK(cut.ends_with("\u2026"));
+    const std::string head = cut.substr(0, cut.size() - 3);
+    CHECK(text.starts_with(head));
+    CHECK(!head.ends_with(" "));
+    // a cut never splits the two bytes of the middle dot
+    CHECK((head.empty() || static_cast<unsigned char>(head.back()) != 0xc2));
+  }
+  CHECK(text_strokes("\u2026") != text_strokes("\x01")); // the ellipsis is a glyph of its own
+}

@@ -111,8 +111,8 @@ TEST_CASE("several logs overlay with their labels; paths are at equal scale; ref
   REQUIRE(f.panels[0].series.size() == 4);
   CHECK(f.panels[0].series[0].label == "a: x, y");
   CHECK(f.panels[0].series[3].label == "b: x_ref, y_ref");
-  CHECK(!f.panels[0].series[0].dashed);
-  CHECK(f.panels[0].series[1].dashed);
+  CHECK(f.panels[0].series[0].dash == Dash::solid);
+  CHECK(f.panels[0].series[1].dash == Dash::dashed);
   CHECK(f.x_label == "x, x_ref [m]");
 
   PlotOptions t;

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cairo.h>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "rig/plot/font.hpp"
 #include "rig/plot/render.hpp"
 
 using namespace rig::plot;
@@ -62,7 +64,7 @@ Figure single(Values x, Values y) {
   Figure f;
   Panel p;
   p.grid = false;
-  p.series.push_back({"y", std::move(x), std::move(y), palette(0), false});
+  p.series.push_back({"y", std::move(x), std::move(y), palette(0), Dash::solid});
   f.panels.push_back(std::move(p));
   f.x_label = "t [s]";
   return f;
@@ -82,7 +84,7 @@ TEST_CASE("a straight ramp lands on the expected pixel rows of a PNG, the backgr
     const Image img = read_png(render(f, page, Format::png));
     CHECK(img.width == static_cast<int>(400 * scale));
     CHECK(img.height == static_cast<int>(300 * scale));
-    const PanelLayout p = layout(f, page).at(0);
+    const PanelLayout p = layout(f, page).panels.at(0);
     // the plot area's inside, in device pixels, away from the frame
     const int x0 = static_cast<int>(std::ceil(p.plot.x * scale)) + 3, x1 = static_cast<int>((p.plot.x + p.plot.w) * scale) - 3;
     const int y0 = static_cast<int>(std::ceil(p.plot.y * scale)) + 3, y1 = static_cast<int>((p.plot.y + p.plot.h) * scale) - 3;
@@ -126,7 +128,7 @@ TEST_CASE("one spike among a million points shows in the PNG") {
   const Figure f = single(values(x), values(y));
   const Page page{600, 300, 96};
   const Image img = read_png(render(f, page, Format::png));
-  const PanelLayout p = layout(f, page).at(0);
+  const PanelLayout p = layout(f, page).panels.at(0);
   // the pixels on the way up to the spike, in its column, are drawn
   const int c = static_cast<int>(std::floor(p.px(x[spike])));
   const int top = static_cast<int>(p.py(1.0)), base = static_cast<int>(p.py(0.0));
@@ -158,7 +160,7 @@ TEST_CASE("PDF output is a PDF page") {
 TEST_CASE("layout: panels share x, stack top to bottom, paths get equal scale") {
   Figure f = single(values({0, 10}), values({0, 1}));
   f.panels.push_back(f.panels[0]);
-  auto l = layout(f, Page{});
+  auto l = layout(f, Page{}).panels;
   REQUIRE(l.size() == 2);
   CHECK(l[0].x.lo == l[1].x.lo);
   CHECK(l[0].x.hi == l[1].x.hi);
@@ -166,10 +168,133 @@ TEST_CASE("layout: panels share x, stack top to bottom, paths get equal scale") 
   CHECK(l[0].plot.x == l[1].plot.x);
   Figure path = single(values({0, 4}), values({0, 1}));
   path.panels[0].equal_scale = true;
-  const auto q = layout(path, Page{}).at(0);
+  const auto q = layout(path, Page{}).panels.at(0);
   CHECK(q.x.span() / q.plot.w == doctest::Approx(q.y.span() / q.plot.h));
   CHECK(q.x.lo <= 0);
   CHECK(q.x.hi >= 4);
   CHECK(q.y.lo <= 0);
   CHECK(q.y.hi >= 1);
+}
+
+namespace {
+
+bool inside(const Rect& in, const Rect& out) {
+  return in.x >= out.x && in.y >= out.y && in.x + in.w <= out.x + out.w + 1e-9 && in.y + in.h <= out.y + out.h + 1e-9;
+}
+
+// the width of text as drawn: 12 px tick and legend text, 11 px markers, 13 px axis labels
+double width(const std::string& text, double size) { return text_width_em(text) * size; }
+
+} // namespace
+
+TEST_CASE("a long title, y label and x label are cut to stay inside their places") {
+  std::string long_text;
+  for (int i = 0; i < 40; ++i) long_text += fmt::format("leg{}_theta{}, ", i % 4, i);
+  long_text += "[rad]";
+  Figure f = single(values({0, 1}), values({0, 1}));
+  f.title = long_text;
+  f.x_label = long_text;
+  f.panels[0].y_label = long_text;
+  f.panels.push_back(f.panels[0]);
+  for (const Page page : {Page{800, 600, 96}, Page{300, 200, 96}}) {
+    const FigureLayout l = layout(f, page);
+    INFO("page " << page.width_px << "x" << page.height_px);
+    CHECK(l.title.ends_with("\u2026"));
+    CHECK(width(l.title, 16) <= page.width_px - 24);
+    CHECK(width(l.x_label, 13) <= l.panels.back().plot.w);
+    for (const auto& p : l.panels) {
+      CHECK(p.y_label.ends_with("\u2026"));
+      CHECK(width(p.y_label, 13) <= p.plot.h);
+    }
+  }
+  // text that fits is kept whole
+  f.title = "short";
+  CHECK(layout(f, Page{}).title == "short");
+}
+
+TEST_CASE("event labels stay inside the top panel's width and never overlap, stacked when close") {
+  std::vector<double> x, y;
+  for (int i = 0; i <= 100; ++i) x.push_back(i * 0.1), y.push_back(std::sin(i * 0.1));
+  Figure f = single(values(x), values(y));
+  // close together in the middle, and right at the right edge
+  for (double at : {5.0, 5.05, 5.1, 9.9, 9.95, 10.0}) f.events.push_back({at, fmt::format("state={:.2f}", at)});
+  const FigureLayout l = layout(f, Page{600, 400, 96});
+  const auto& top = l.panels.front();
+  CHECK(l.event_labels.size() == f.events.size());
+  for (std::size_t i = 0; i < l.event_labels.size(); ++i) {
+    const auto& a = l.event_labels[i];
+    const Rect ra{a.x, a.baseline - 11 * cap_height_em, width(a.text, 11), 11 * cap_height_em};
+    INFO("label '" << a.text << "' at " << a.x);
+    CHECK(ra.x >= top.plot.x);
+    CHECK(ra.x + ra.w <= top.plot.x + top.plot.w);
+    CHECK(ra.y >= (l.title.empty() ? 0.0 : 28.0)); // inside the page, under the title
+    CHECK(a.baseline < top.plot.y);
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto& b = l.event_labels[j];
+      const Rect rb{b.x, b.baseline - 11 * cap_height_em, width(b.text, 11), 11 * cap_height_em};
+      const bool apart = ra.x >= rb.x + rb.w || rb.x >= ra.x + ra.w || ra.y >= rb.y + rb.h || rb.y >= ra.y + ra.h;
+      CHECK(apart);
+    }
+  }
+  // the PNG shows nothing right of the frame in the band above the panel
+  const Image img = read_png(render(f, Page{600, 400, 96}, Format::png));
+  for (int r = 0; r < static_cast<int>(top.plot.y) - 1; ++r)
+    for (int c = static_cast<int>(top.plot.x + top.plot.w) + 2; c < img.width; ++c) {
+      INFO("row " << r << " column " << c);
+      REQUIRE(img.at(c, r) == white);
+    }
+}
+
+TEST_CASE("a legend of many series fits its plot area: columns, then +N more") {
+  for (const std::size_t n : {std::size_t{3}, std::size_t{12}, std::size_t{41}}) {
+    for (const Page page : {Page{800, 600, 96}, Page{400, 300, 96}}) {
+      Figure f;
+      Panel p;
+      for (std::size_t k = 0; k < n; ++k)
+        p.series.push_back({fmt::format("column_{}", k), values({0, 1}), values({0, double(k)}), palette(k), dash_of(k, false)});
+      f.panels.push_back(std::move(p));
+      const auto pl = layout(f, page).panels.at(0);
+      const auto& l = pl.legend;
+      INFO(n << " series on " << page.width_px << "x" << page.height_px);
+      REQUIRE(l.box.w > 0);
+      CHECK(inside(l.box, pl.plot));
+      CHECK(l.series.size() + l.more == n);
+      CHECK(l.labels.size() == l.series.size());
+      // every place is inside the box
+      const std::size_t places = l.series.size() + (l.more > 0);
+      const auto columns = (places + static_cast<std::size_t>(l.rows) - 1) / static_cast<std::size_t>(l.rows);
+      CHECK(l.column_w * static_cast<double>(columns) <= l.box.w + 1e-9);
+      CHECK(17.0 * l.rows - 5 + 12 <= l.box.h + 1e-9);
+      if (n == 3) CHECK((l.more == 0 && l.rows == 3));
+    }
+  }
+  // at 800x600 sixty short labels fit, in columns
+  Figure f;
+  Panel p;
+  for (std::size_t k = 0; k < 60; ++k) p.series.push_back({fmt::format("c{}", k), values({0, 1}), values({0, 1}), palette(k)});
+  f.panels.push_back(std::move(p));
+  const auto l = layout(f, Page{}).panels.at(0).legend;
+  CHECK(l.more == 0);
+  CHECK(l.rows < 60);
+}
+
+TEST_CASE("a series of one point is drawn as a marker inside a range around it") {
+  const Figure f = single(values({2.5}), values({12.6}));
+  const Page page{400, 300, 96};
+  const auto p = layout(f, page).panels.at(0);
+  CHECK(p.x.lo < 2.5);
+  CHECK(p.x.hi > 2.5);
+  CHECK(p.y.lo < 12.6);
+  CHECK(p.y.hi > 12.6);
+  CHECK(p.x_ticks.values.size() >= 2);
+  CHECK(p.y_ticks.values.size() >= 2);
+  const Image img = read_png(render(f, page, Format::png));
+  const int cx = static_cast<int>(p.px(2.5)), cy = static_cast<int>(p.py(12.6));
+  int blue = 0;
+  for (int r = cy - 3; r <= cy + 3; ++r)
+    for (int c = cx - 3; c <= cx + 3; ++c) {
+      const std::uint32_t px = img.at(c, r);
+      blue += (px & 0xff) > 0x90 && (px >> 16) < 0x60;
+    }
+  CHECK(blue >= 12); // a dot about 6 px across, not a speck
 }

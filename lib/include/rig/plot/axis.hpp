@@ -1,5 +1,5 @@
 #pragma once
-// Axis ranges and "nice" ticks: steps of 1, 2 or 5 times a power of ten.
+// Axis ranges, "nice" ticks (steps of 1, 2 or 5 times a power of ten) and their labels.
 #include <string>
 #include <vector>
 
@@ -20,12 +20,13 @@ struct Ticks {
   std::vector<double> values;
 };
 
-//! Ticks for a range with about `target` intervals (at least 1).
+//! Ticks for a range with about `target` intervals, and at least two ticks: the k-th is k * step.
 Ticks nice_ticks(Range range, double target);
 
-//! The label of a tick: fixed decimals enough for the step, or exponent notation for very large
-//! or very small numbers; never "-0".
-std::string tick_label(double value, double step);
+//! The labels of an axis's ticks, all in one format: fixed decimals, or exponent notation when
+//! that is clearly shorter; the fewest digits that show the step and tell the ticks apart. Zero
+//! is "0", never "-0" or "0.000".
+std::vector<std::string> tick_labels(const Ticks& ticks);
 
 //! A range that can be drawn: a point or an empty range becomes a unit-wide one around it, and
 //! `pad` times the span is added on either side.

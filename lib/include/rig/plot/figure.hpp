@@ -16,6 +16,14 @@ struct Color {
 //! The colour of the k-th series of a panel (a fixed palette of ten, repeating).
 Color palette(std::size_t k);
 
+//! How a line is stroked.
+enum class Dash { solid, dashed, dotted, dash_dot };
+
+//! The dash of the k-th series of a panel: a reference is dashed; the others are solid for the
+//! first ten colours, dotted for the next ten, dash-dotted for the ten after, so no two of 30
+//! look alike.
+Dash dash_of(std::size_t k, bool reference);
+
 //! Values of a column, shared by the series that draw it.
 using Values = std::shared_ptr<const std::vector<double>>;
 
@@ -24,7 +32,7 @@ struct Series {
   std::string label; //!< in the legend
   Values x, y;
   Color color;
-  bool dashed = false; //!< e.g. a reference
+  Dash dash = Dash::solid; //!< dashed for a reference
 };
 
 //! A horizontal line across a panel (a limit such as 12 V).

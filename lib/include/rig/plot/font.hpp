@@ -5,6 +5,7 @@
 // text drawn from a system font depends on which fonts fontconfig finds, on FreeType's version
 // and on hinting. Glyphs that are a few polylines of our own go through the same cairo path code
 // as the data lines, so the output depends only on the input, the flags and cairo itself.
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -26,5 +27,9 @@ double text_width_em(std::string_view utf8);
 //! The strokes of UTF-8 text set from x = 0 on the baseline, in em units. Characters the font
 //! does not have are drawn as an empty box.
 std::vector<Stroke> text_strokes(std::string_view utf8);
+
+//! The text as it fits in `max_em`: whole, or cut after a whole character and ended with an
+//! ellipsis ("…"); empty when not even the ellipsis fits.
+std::string fit_text_em(std::string_view utf8, double max_em);
 
 } // namespace rig::plot

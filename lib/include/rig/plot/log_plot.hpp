@@ -55,6 +55,15 @@ Log read_log(io::CsvReader& reader, const std::vector<std::string>& needed, std:
 //! for the columns of `header`.
 std::vector<std::string> needed_columns(const PlotOptions& options, const std::vector<std::string>& header);
 
+//! Columns in one panel by default, at most; and panels, past which panels take more columns.
+inline constexpr std::size_t panel_columns_max = 8;
+inline constexpr std::size_t panels_max = 6;
+
+//! The panels of a plot of `columns` when none are given: one panel of up to panel_columns_max;
+//! more columns go to panels of one unit each (neighbouring small groups shared), cut into
+//! nearly equal parts of at most panel_columns_max, or more when panels_max would be passed.
+std::vector<std::vector<std::string>> default_panels(const std::vector<std::string>& columns);
+
 //! The figure of the logs: series, axis labels with units, legend labels, events, limits.
 Figure build_figure(const PlotOptions& options, const std::vector<Log>& logs);
 
