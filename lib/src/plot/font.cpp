@@ -202,6 +202,7 @@ std::vector<Stroke> text_strokes(std::string_view utf8) {
 }
 
 std::string fit_text_em(std::string_view utf8, double max_em) {
+  max_em += 1e-9; // a width that was px / size a moment ago still fits
   if (text_width_em(utf8) <= max_em) return std::string(utf8);
   const std::string_view ellipsis = "\u2026";
   const double room = max_em - text_width_em(ellipsis);

@@ -43,6 +43,26 @@ void equalize(Range& x, Range& y, double w, double h) {
   y = {ym - u * h / 2, ym + u * h / 2};
 }
 
+// x ticks about 80 px apart, fewer when their labels would come closer than 20 px
+Ticks x_ticks_for(Range x, double w) {
+  double target = w / 80;
+  Ticks t = nice_ticks(x, target);
+  for (int round = 0; round < 12 && t.values.size() > 2; ++round) {
+    if (widest_label(t, style::tick_font) + 20 <= t.step / x.span() * w) break;
+    target *= 0.7;
+    t = nice_ticks(x, target);
+  }
+  return t;
+}
+
+// how far the last x tick label, centred on its tick, would pass the page's right edge
+double right_overshoot(const Ticks& t, Range x, double left, double w, double page_w) {
+  if (t.values.empty()) return 0;
+  const auto labels = tick_labels(t);
+  const double px = left + (t.values.back() - x.lo) / x.span() * w;
+  return px + text_width_em(labels.back()) * style::tick_font / 2 - (page_w - 4);
+}
+
 // the panels' ranges, ticks and plot areas, below `top`
 std::vector<PanelLayout> panels_below(const Figure& figure, const Page& page, double top) {
   std::vector<PanelLayout> out(figure.panels.size());
@@ -72,8 +92,9 @@ std::vector<PanelLayout> panels_below(const Figure& figure, const Page& page, do
 
   // horizontal: the left margin fits the widest y tick label; equal scale changes the y range
   // and so the labels, so margin and ranges are settled together in a few rounds
+  // the right margin grows when the last x tick label would pass the page's edge
   const std::vector<PanelLayout> data = out;
-  double left = 0, w = 0;
+  double left = 0, w = 0, right = style::right_margin;
   for (int round = 0; round < 3; ++round) {
     double widest = 0;
     for (auto& p : out) {
@@ -81,7 +102,7 @@ std::vector<PanelLayout> panels_below(const Figure& figure, const Page& page, do
       widest = std::max(widest, widest_label(p.y_ticks, style::tick_font));
     }
     left = style::pad + style::label_font + 10 + widest + style::tick_length + 4;
-    w = std::max(10.0, page.width_px - left - style::right_margin);
+    w = std::max(10.0, page.width_px - left - right);
     for (std::size_t i = 0; i < out.size(); ++i) {
       if (!figure.panels[i].equal_scale) continue;
       Range px = data[i].x, py = data[i].y;
@@ -89,12 +110,14 @@ std::vector<PanelLayout> panels_below(const Figure& figure, const Page& page, do
       out[i].y = py;
       for (auto& q : out) q.x = px; // x stays shared
     }
+    const double over = right_overshoot(x_ticks_for(out[0].x, w), out[0].x, left, w, page.width_px);
+    if (over > 0) right += over;
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i].plot = {left, top + static_cast<double>(i) * (h + style::panel_gap), w, h};
     out[i].y_ticks = nice_ticks(out[i].y, h / 25);
   }
-  for (auto& p : out) p.x_ticks = nice_ticks(p.x, w / 80);
+  for (auto& p : out) p.x_ticks = x_ticks_for(p.x, w);
   return out;
 }
 

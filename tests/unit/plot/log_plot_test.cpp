@@ -4,7 +4,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <tuple>
+
+#include <fmt/format.h>
 
 #include "rig/io/error.hpp"
 #include "rig/plot/log_plot.hpp"
@@ -171,4 +175,78 @@ TEST_CASE("options that cannot be drawn are usage errors") {
   OutputOptions tiny;
   tiny.page.width_px = 10;
   CHECK(error_of([&] { run_log_plot(small, tiny, in, out, false); }).code() == rig::Exit::usage);
+}
+
+TEST_CASE("a few columns share one panel; many go to panels by unit, none holding more than eight") {
+  CHECK(default_panels({"x", "y", "theta"}) == std::vector<std::vector<std::string>>{{"x", "y", "theta"}});
+  // 41 columns without units: six panels of nearly equal size, every column once, in order
+  std::vector<std::string> many;
+  for (int i = 1; i <= 41; ++i) many.push_back(fmt::format("ch{:02}", i));
+  const auto p = default_panels(many);
+  CHECK(p.size() == 6);
+  std::vector<std::string> all;
+  for (const auto& panel : p) {
+    CHECK(panel.size() >= 6);
+    CHECK(panel.size() <= panel_columns_max);
+    all.insert(all.end(), panel.begin(), panel.end());
+  }
+  CHECK(all == many);
+  // mixed units: each panel one unit, unless small groups share one
+  std::vector<std::string> legs;
+  for (int l = 0; l < 4; ++l)
+    for (const char* c : {"_steer", "_wheel", "_theta1", "_theta2"}) legs.push_back(fmt::format("leg{}{}", l, c));
+  legs.push_back("voltage");
+  const auto q = default_panels(legs);
+  REQUIRE(q.size() == 3);
+  CHECK(q[0].size() == 6); // twelve angles in two panels
+  CHECK(q[1].size() == 6);
+  CHECK(q[2] == std::vector<std::string>{"leg0_wheel", "leg1_wheel", "leg2_wheel", "leg3_wheel", "voltage"});
+  // so many columns that more than eight share a panel, in at most panels_max panels
+  std::vector<std::string> huge;
+  for (int i = 0; i < 200; ++i) huge.push_back(fmt::format("c{}", i));
+  CHECK(default_panels(huge).size() <= panels_max);
+}
+
+TEST_CASE("the series of a panel never look alike: colours first, then dashes") {
+  std::set<std::tuple<double, double, double, int>> looks;
+  for (std::size_t k = 0; k < 30; ++k) {
+    const Color c = palette(k);
+    looks.insert({c.r, c.g, c.b, static_cast<int>(dash_of(k, false))});
+  }
+  CHECK(looks.size() == 30);
+  CHECK(dash_of(3, true) == Dash::dashed);
+  // the default plot of a 41-column log: no panel repeats a colour
+  std::string csv = "t";
+  for (int i = 1; i <= 41; ++i) csv += fmt::format(",ch{:02}", i);
+  csv += "\n0";
+  for (int i = 1; i <= 41; ++i) csv += ",0";
+  csv += "\n1";
+  for (int i = 1; i <= 41; ++i) csv += fmt::format(",{}", i);
+  csv += "\n";
+  std::istringstream in(csv);
+  rig::io::CsvReader reader(in, "wide.csv");
+  const PlotOptions o;
+  Log log = read_log(reader, needed_columns(o, reader.columns()));
+  const Figure f = build_figure(o, {log});
+  CHECK(f.panels.size() > 1);
+  std::size_t series = 0;
+  for (const auto& panel : f.panels) {
+    std::set<std::tuple<double, double, double>> colours;
+    for (const auto& s : panel.series) colours.insert({s.color.r, s.color.g, s.color.b});
+    CHECK(colours.size() == panel.series.size());
+    series += panel.series.size();
+  }
+  CHECK(series == 41);
+}
+
+TEST_CASE("a log of one row makes a figure with its one point") {
+  const Log log = log_of("t,voltage\n2.5,12.6\n", {"t", "voltage"});
+  CHECK(log.rows == 1);
+  const Figure f = build_figure(PlotOptions{}, {log});
+  REQUIRE(f.panels.size() == 1);
+  REQUIRE(f.panels[0].series.size() == 1);
+  CHECK(f.panels[0].series[0].y->size() == 1);
+  const auto l = layout(f, Page{}).panels.at(0);
+  CHECK(l.y.lo < 12.6);
+  CHECK(l.y.hi > 12.6);
 }

@@ -298,3 +298,41 @@ TEST_CASE("a series of one point is drawn as a marker inside a range around it")
     }
   CHECK(blue >= 12); // a dot about 6 px across, not a speck
 }
+
+TEST_CASE("legend labels that fit are never cut") {
+  // the widest label sets the legend's width: it must not be cut by rounding
+  for (const char* name : {"theta", "omega", "x_ref", "voltage", "leg0_wheel", "current", "omega_ref", "speed"}) {
+    Figure f;
+    Panel p;
+    p.series.push_back({"a", values({0, 1}), values({0, 1}), palette(0)});
+    p.series.push_back({name, values({0, 1}), values({0, 1}), palette(1)});
+    f.panels.push_back(std::move(p));
+    for (const Page page : {Page{800, 600, 96}, Page{400, 300, 96}}) {
+      const auto l = layout(f, page).panels.at(0).legend;
+      REQUIRE(l.labels.size() == 2);
+      CHECK(l.labels[1] == name);
+    }
+  }
+}
+
+TEST_CASE("x tick labels keep apart and inside the page, even for long numbers") {
+  for (const double t0 : {0.0, 1e6, 123456.789, -1e9}) {
+    std::vector<double> x, y;
+    for (int i = 0; i <= 100; ++i) x.push_back(t0 + i * 0.001), y.push_back(i * 1e-7);
+    const Figure f = single(values(x), values(y));
+    for (const Page page : {Page{800, 600, 96}, Page{400, 300, 96}, Page{150, 150, 96}}) {
+      const auto p = layout(f, page).panels.at(0);
+      const auto labels = tick_labels(p.x_ticks);
+      INFO("t0 " << t0 << " page " << page.width_px);
+      REQUIRE(labels.size() >= 2);
+      double right_end = -1e300;
+      for (std::size_t i = 0; i < labels.size(); ++i) {
+        const double c = p.px(p.x_ticks.values[i]), half = width(labels[i], 12) / 2;
+        INFO("label " << labels[i]);
+        if (labels.size() > 2 || page.width_px >= 400) CHECK(c - half >= right_end); // apart from the one before
+        CHECK(c + half <= page.width_px);
+        right_end = c + half;
+      }
+    }
+  }
+}
