@@ -79,6 +79,41 @@ std::string fit(const std::string& s, int width, bool right) {
   return right ? std::string(static_cast<std::size_t>(pad), ' ') + s : s + std::string(static_cast<std::size_t>(pad), ' ');
 }
 
+// text cut to `width` characters, ending in "…" when cut
+std::string cut(const std::string& s, int width) {
+  if (length(s) <= width) return s;
+  std::string out;
+  int n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const bool starts = (static_cast<unsigned char>(s[i]) & 0xc0) != 0x80;
+    if (starts && ++n > width - 1) break;
+    out += s[i];
+  }
+  return out + "\u2026";
+}
+
+// a panel's legend line within `width` characters: its y label (at most half the line), then
+// as many series as fit, then "+N more" for the rest
+std::string legend_line(const Panel& panel, int width, bool color) {
+  std::string line = cut(panel.y_label, std::max(8, width / 2));
+  int used = length(line);
+  const std::size_t n = panel.series.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& s = panel.series[i];
+    const int entry = 5 + length(s.label);
+    const std::string more = fmt::format("  +{} more", n - i);
+    // room for this entry, and for "+N more" after it unless it is the last
+    const int after = i + 1 < n ? length(fmt::format("  +{} more", n - i - 1)) : 0;
+    if (used + entry + after > width) {
+      if (used + length(more) <= width) line += more;
+      break;
+    }
+    line += "  " + paint("\u2501\u2501", s.color, color) + " " + s.label;
+    used += entry;
+  }
+  return line;
+}
+
 void take(Range& r, bool& any, const Values& v) {
   if (!v || v->empty()) return;
   const auto [lo, hi] = std::minmax_element(v->begin(), v->end());
@@ -136,9 +171,7 @@ std::string preview(const Figure& f, const TextPage& page) {
       for (std::size_t i = 0; i < pts.size(); ++i) canvas.segment(pts[i], pts[i == 0 ? 0 : i - 1], static_cast<int>(si));
     }
     // the legend line, then the canvas with the y range on the left
-    std::string legend = panel.y_label;
-    for (const auto& s : panel.series) legend += "  " + paint("━━", s.color, page.color) + " " + s.label;
-    out += legend + "\n";
+    out += legend_line(panel, page.columns, page.color) + "\n";
     const auto y_ends = range_labels(y);
     for (int r = 0; r < rows; ++r) {
       std::string label = r == 0 ? y_ends[1] : r == rows - 1 ? y_ends[0] : "";

@@ -1,9 +1,12 @@
 // The terminal preview: braille dots where the series is, its ranges and labels around it.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "rig/plot/preview.hpp"
 
@@ -60,4 +63,28 @@ TEST_CASE("a rising ramp runs from the bottom left to the top right") {
   // no escape codes unless asked
   CHECK(preview(f, TextPage{60, 20, false}).find('\x1b') == std::string::npos);
   CHECK(preview(f, TextPage{60, 20, true}).find("\x1b[38;2;") != std::string::npos);
+}
+
+TEST_CASE("a legend of many series stays within the terminal's width, with +N more") {
+  Figure f;
+  Panel p;
+  auto v = std::make_shared<const std::vector<double>>(std::vector<double>{0, 1, 2});
+  std::string y_label;
+  for (int k = 0; k < 41; ++k) {
+    p.series.push_back({fmt::format("channel_{}", k), v, v, palette(static_cast<std::size_t>(k))});
+    y_label += fmt::format("channel_{}, ", k);
+  }
+  p.y_label = y_label;
+  f.panels.push_back(p);
+  f.x_label = "t [s]";
+  for (const int columns : {40, 80, 200}) {
+    const auto out = lines(preview(f, TextPage{columns, 20, false}));
+    INFO("columns " << columns);
+    for (const auto& l : out) {
+      INFO(l);
+      const auto chars = std::count_if(l.begin(), l.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xc0) != 0x80; });
+      CHECK(chars <= columns);
+    }
+    CHECK(out[0].find("more") != std::string::npos);
+  }
 }
