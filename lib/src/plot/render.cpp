@@ -46,7 +46,7 @@ void set_dash(cairo_t* cr, Dash dash) {
     case Dash::dashed: dashes(cr, 6, 4); return;
     case Dash::dotted: dashes(cr, 0, 4); return;
     case Dash::dash_dot: {
-      const double d[] = {7, 3, 0, 3};
+      const double d[] = {11, 4, 0.5, 4}; // long dashes, unlike a reference's, and dots
       cairo_set_dash(cr, d, 4, 0);
       return;
     }
@@ -174,9 +174,16 @@ void draw_legend(cairo_t* cr, const Panel& panel, const LegendLayout& l) {
   for (std::size_t i = 0; i < l.series.size(); ++i) {
     const auto& s = panel.series[l.series[i]];
     place(i, x, cy);
-    line(cr, x, cy, x + legend_sample, cy);
-    series_pen(cr, s);
-    cairo_stroke(cr);
+    if (s.x && s.x->size() == 1) {
+      // a series of one point is a marker in the plot, and so in the legend
+      cairo_arc(cr, x + legend_sample / 2, cy, marker_radius, 0, 2 * std::numbers::pi);
+      set_color(cr, s.color);
+      cairo_fill(cr);
+    } else {
+      line(cr, x, cy, x + legend_sample, cy);
+      series_pen(cr, s);
+      cairo_stroke(cr);
+    }
     draw_text(cr, l.labels[i], x + legend_sample + legend_gap, cy, tick_font, HAlign::left, VAlign::middle, ink);
   }
   if (l.more == 0) return;
