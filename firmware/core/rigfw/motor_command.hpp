@@ -1,8 +1,10 @@
 #pragma once
 // Reaction wheel speed command (thesis 5.1.3): the torque command, divided by the wheel's
-// inertia and integrated, is the theoretical wheel speed; the commanded speed follows it with an
-// acceleration ramp and a 50 % duty cap. Chapter 7's cut-off disables the driver while the torque
-// command and the angular velocity error are both small.
+// inertia and integrated over one period from the current speed, is the theoretical speed; the
+// step from the current speed to it is limited by the acceleration ramp, and the new speed
+// "replaces the previous value", so the integrator's state is the ramped speed itself and cannot
+// run ahead of it (no wind-up). A 50 % duty cap bounds it. Chapter 7's cut-off disables the
+// driver while the torque command and the angular velocity error are both small.
 #include "rigfw/ramp.hpp"
 
 namespace rigfw {
@@ -13,12 +15,15 @@ struct MotorConfig {
   S accel_max_rad_s2 = S(10);            //!< ramp limit of the commanded speed (thesis 7.2.1)
   S speed_full_scale_rad_s = S(310);     //!< wheel speed the driver runs at 100 % duty
   S duty_max = S(0.5);                   //!< safety cap (thesis 5.1.3: 50 %, about 1480 rpm)
+  //! true: 5.1.3 as read above; false: a separate theoretical speed integrated on its own, which
+  //! the ramped speed chases (the other reading: it winds up while the ramp limits, see bench/chapter7.md)
+  bool integrate_ramped = true;
   bool cutoff = false;                   //!< chapter 7's forced shutdown
   S cutoff_torque_Nm = S(0.01);          //!< below this |torque command| ...
   S cutoff_omega_error_rad_s = S(0.02);  //!< ... and this |omega error| the driver is disabled
 };
 
-//! Changing state: the integrated (theoretical) speed and the ramped speed sent to the driver.
+//! Changing state: the theoretical speed of the last period and the ramped speed sent to the driver.
 template <class S>
 struct MotorState {
   S speed_target_rad_s = S(0);
@@ -45,9 +50,11 @@ MotorOutput<S> motor_step(const MotorConfig<S>& c, MotorState<S>& s, S torque_Nm
     out.reverse = s.speed_cmd_rad_s < S(0);
     return out;
   }
-  // the theoretical speed: reaction torque on the body is -I_w * dw/dt, capped where duty caps
+  // the theoretical speed: reaction torque on the body is -I_w * dw/dt, integrated from the speed
+  // last sent (5.1.3) or from its own last value (the wind-up reading), capped where duty caps
   const S speed_cap = c.duty_max * c.speed_full_scale_rad_s;
-  s.speed_target_rad_s = clamp(s.speed_target_rad_s - torque_Nm / c.wheel_inertia_kgm2 * dt_s, -speed_cap, speed_cap);
+  const S from = c.integrate_ramped ? s.speed_cmd_rad_s : s.speed_target_rad_s;
+  s.speed_target_rad_s = clamp(from - torque_Nm / c.wheel_inertia_kgm2 * dt_s, -speed_cap, speed_cap);
   // the speed sent follows it by at most accel_max * dt per period
   s.speed_cmd_rad_s = ramp_toward(s.speed_cmd_rad_s, s.speed_target_rad_s, c.accel_max_rad_s2 * dt_s);
   const S mag = s.speed_cmd_rad_s < S(0) ? -s.speed_cmd_rad_s : s.speed_cmd_rad_s;

@@ -24,6 +24,12 @@ struct Reader {
     if (!(x >= lo && x <= hi)) fail_data(fmt::format("{} is {}: expected a value in [{}, {}]", vpath, x, lo, hi), Where{doc.name});
     return x;
   }
+  bool flag(const char* section, const char* key) const {
+    const auto& obj = io::member(doc, doc.json, section, "");
+    const auto& v = io::member(doc, obj, key, fmt::format("/{}", section));
+    if (!v.is_boolean()) fail_data(fmt::format("/{}/{}: expected true or false", section, key), Where{doc.name});
+    return v.get<bool>();
+  }
 };
 
 } // namespace
@@ -70,6 +76,7 @@ AirsatModel load_airsat_model(const std::string& name_or_path) {
   m.driver_min_speed_rad_s = r.get("driver", "min_speed_rad_s", 0, m.driver_speed_full_scale_rad_s);
   m.driver_speed_gain_V_per_rad_s = r.get("driver", "speed_gain_V_per_rad_s", 0, inf);
   m.driver_current_limit_A = r.get("driver", "current_limit_A", 1e-9, inf);
+  m.driver_min_speed_keeps_direction = r.flag("driver", "min_speed_keeps_direction");
   m.control_period_s = r.get("board", "control_period_s", 1e-5, 10);
   m.countdown_s = r.get("board", "countdown_s", 0, 3600);
   m.wheel_accel_max_rad_s2 = r.get("board", "wheel_accel_max_rad_s2", 0, inf);
@@ -78,6 +85,7 @@ AirsatModel load_airsat_model(const std::string& name_or_path) {
   m.cutoff_omega_error_rad_s = r.get("board", "cutoff_omega_error_rad_s", 0, inf);
   m.mahony_kp = r.get("board", "mahony_kp", 0, 1e4);
   m.mahony_ki = r.get("board", "mahony_ki", 0, 1e4);
+  m.wheel_integrates_ramped = r.flag("board", "wheel_integrates_ramped_speed");
   m.gyro_noise_density = r.get("imu", "gyro_noise_rad_s_per_sqrt_Hz", 0, 10);
   m.gyro_bias_rad_s = r.get("imu", "gyro_bias_rad_s", -10, 10);
   m.accel_noise_density = r.get("imu", "accel_noise_m_s2_per_sqrt_Hz", 0, 100);

@@ -63,8 +63,13 @@ double AirsatPlant::angular_momentum(const AirsatState& s) const {
 double AirsatPlant::driver_voltage(const AirsatState& s, const DriverInput& d, bool* limited) const {
   if (limited != nullptr) *limited = false;
   if (!d.enabled) return 0.0;
+  // below its minimum command the driver runs at its minimum speed; in the direction the motor
+  // turns, if the model reads 7.2.1 so ("reaches this minimum speed and remains at that value"
+  // until the command passes 0.1 V the other way), else in the direction pin's
+  double set = d.set_rad_s;
+  if (d.min_speed && m_.driver_min_speed_keeps_direction && s.wheel_rad_s != 0) set = std::copysign(std::abs(set), s.wheel_rad_s);
   // speed loop: feed-forward of the back-EMF at the set speed plus a proportional correction
-  double v = m_.ke_V_per_rad_s * d.set_rad_s + m_.driver_speed_gain_V_per_rad_s * (d.set_rad_s - s.wheel_rad_s);
+  double v = m_.ke_V_per_rad_s * set + m_.driver_speed_gain_V_per_rad_s * (set - s.wheel_rad_s);
   // current limit: the voltage whose steady current is at the limit
   const double emf = m_.ke_V_per_rad_s * s.wheel_rad_s;
   const double i_lim = m_.driver_current_limit_A * m_.resistance_ohm;

@@ -39,6 +39,7 @@ airsat::Config<double> board_config(const AirsatModel& m, const AirsatPlant& pla
   c.motor.accel_max_rad_s2 = m.wheel_accel_max_rad_s2;
   c.motor.speed_full_scale_rad_s = m.driver_speed_full_scale_rad_s;
   c.motor.duty_max = m.motor_duty_max;
+  c.motor.integrate_ramped = m.wheel_integrates_ramped;
   c.motor.cutoff = cutoff;
   c.motor.cutoff_torque_Nm = m.cutoff_torque_Nm;
   c.motor.cutoff_omega_error_rad_s = m.cutoff_omega_error_rad_s;
@@ -57,6 +58,7 @@ DriverInput driver_input(const AirsatModel& m, const righost::MotorDriver<double
   const double v_in = pins.duty * m.driver_input_full_scale_V;
   const double speed = min_speed && v_in < m.driver_min_command_V ? m.driver_min_speed_rad_s : pins.duty * m.driver_speed_full_scale_rad_s;
   d.set_rad_s = pins.reverse ? -speed : speed;
+  d.min_speed = min_speed && v_in < m.driver_min_command_V;
   return d;
 }
 

@@ -18,11 +18,43 @@ TEST_CASE("integrated torque, ramp limited, opposite to the body torque") {
   CHECK(o.enable);
   CHECK(o.reverse);
   CHECK(o.duty == doctest::Approx(0.05 / 300));
-  // 50 mN m wants 50 rad/s^2: the command moves 0.1 rad/s per 10 ms tick
+  // 50 mN m wants 50 rad/s^2: the command moves 0.1 rad/s per 10 ms tick; the theoretical speed
+  // is one period's integration ahead of the speed sent (5.1.3), not the whole integral
   rigfw::MotorState<double> r;
   for (int k = 0; k < 10; ++k) rigfw::motor_step(c, r, -0.05, 0.0, 0.01);
-  CHECK(r.speed_target_rad_s == doctest::Approx(5.0));
+  CHECK(r.speed_target_rad_s == doctest::Approx(0.9 + 0.5));
   CHECK(r.speed_cmd_rad_s == doctest::Approx(1.0));
+  // the other reading keeps the whole integral apart
+  c.integrate_ramped = false;
+  rigfw::MotorState<double> w;
+  for (int k = 0; k < 10; ++k) rigfw::motor_step(c, w, -0.05, 0.0, 0.01);
+  CHECK(w.speed_target_rad_s == doctest::Approx(5.0));
+  CHECK(w.speed_cmd_rad_s == doctest::Approx(1.0));
+}
+
+TEST_CASE("after the ramp has limited, a reversed torque reverses the command at once (no wind-up)") {
+  rigfw::MotorConfig<double> c;
+  c.wheel_inertia_kgm2 = 1e-3;
+  c.accel_max_rad_s2 = 10;
+  c.speed_full_scale_rad_s = 300;
+  // 2 s of a torque the ramp cannot follow, then the opposite torque for one tick
+  const auto ticks_still_rising = [&](bool ramped) {
+    c.integrate_ramped = ramped;
+    rigfw::MotorState<double> s;
+    for (int k = 0; k < 200; ++k) rigfw::motor_step(c, s, -0.05, 0.0, 0.01);
+    CHECK(s.speed_cmd_rad_s == doctest::Approx(20.0));
+    int rising = 0;
+    for (int k = 0; k < 1000; ++k) {
+      const double before = s.speed_cmd_rad_s;
+      rigfw::motor_step(c, s, 0.05, 0.0, 0.01);
+      if (s.speed_cmd_rad_s <= before) break;
+      ++rising;
+    }
+    return rising;
+  };
+  CHECK(ticks_still_rising(true) == 0);
+  // the separate integral ran to 100 rad/s: the command keeps rising until it comes back to 20
+  CHECK(ticks_still_rising(false) > 100);
 }
 
 TEST_CASE("the duty is capped at 50 %") {

@@ -74,7 +74,12 @@ TEST_CASE("chapter 7: the driver's minimum speed makes the body limit-cycle at a
   const double before = peak_abs(r, "omega", 8, 20);
   CHECK(before > 0.7 * predicted);
   CHECK(before < 1.5 * predicted);
-  CHECK(peak_abs(r, "omega", 40, 64) > 0.7 * predicted);
+  // the push leaves its momentum in the wheel, far above the minimum-speed band: no cycle after it
+  // (chapter7_test.cpp holds the return)
+  const auto& t = r.col("t");
+  const auto& w = r.col("wheel_speed");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 40) REQUIRE(std::abs(w[i]) > 3 * m.driver_min_speed_rad_s);
 }
 
 TEST_CASE("chapter 7 cut-off: after the push settles the body's rate falls below 0.005 rad/s") {

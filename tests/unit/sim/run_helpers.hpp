@@ -1,8 +1,11 @@
 #pragma once
 // Shared by the sim tests: run sim-run airsat in-process and read its log back as a table.
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "rig/control/design.hpp"
 #include "rig/io/cli.hpp"
@@ -25,27 +28,32 @@ struct SimResult {
 
 //! Gains as lqi-gains designs them: the design document `design` (a name in share/rig, or JSON
 //! text starting with '{'), solved by the control library and read back through rig.gains/1.
-inline rigfw::LqiGains<double> designed_gains(const std::string& design) {
+//! `integral_scale` replaces the document's (lqi-gains design --integral-scale).
+inline rigfw::LqiGains<double> designed_gains(const std::string& design, std::optional<double> integral_scale = {}) {
   const io::Document doc = design.front() == '{' ? io::parse_json(design, "design.json")
                                                  : io::load_json(io::find_model(design).string());
-  const control::Gains g = control::design_gains(control::read_design(doc));
+  control::Design d = control::read_design(doc);
+  if (integral_scale) d.integral_scale = *integral_scale;
+  const control::Gains g = control::design_gains(d);
   const std::string text = control::gains_json(g, "test").dump();
   return sim::read_gains(io::parse_json(text, "gains.json"), 0.01);
 }
 
 //! The thesis's sine-case design (share/rig/airsat-lqi.json: Appendix A's weights).
-inline rigfw::LqiGains<double> thesis_gains() { return designed_gains("airsat-lqi"); }
+//! With `integral_scale` 1e-4 they are what the thesis's board ran (Appendix A line 271).
+inline rigfw::LqiGains<double> thesis_gains(double integral_scale = 1.0) { return designed_gains("airsat-lqi", integral_scale); }
 
-//! The experimental tests' design (Table 7.1: Q = 1/eps^2, R = 1/max^2).
-inline rigfw::LqiGains<double> table71_gains() {
-  return designed_gains(R"({"schema": "rig.design/1", "name": "airsat-table-7.1", "plant": "airsat",
+//! The experimental tests' design (Table 7.1: Q = 1/eps^2, R = 1/max^2), with epsilon_theta
+//! = 1 rad as the table prints it, or `eps_theta_rad` (7.2.1's text reads 1 degree).
+inline rigfw::LqiGains<double> table71_gains(double eps_theta_rad = 1.0) {
+  return designed_gains(fmt::format(R"({{"schema": "rig.design/1", "name": "airsat-table-7.1", "plant": "airsat",
     "integrate": ["x", "y", "theta"],
-    "weights": {"Q": [625, 625, 1, 62500, 62500, 100, 625, 625, 0.0001], "R_max": [0.16, 0.16, 0.15]},
-    "dt": null, "integral_scale": 1})");
+    "weights": {{"Q": [625, 625, {}, 62500, 62500, 100, 625, 625, 0.0001], "R_max": [0.16, 0.16, 0.15]}},
+    "dt": null, "integral_scale": 1}})", 1.0 / (eps_theta_rad * eps_theta_rad)));
 }
 
-inline SimResult run_sim(const rigfw::LqiGains<double>& g, const std::string& ref_csv, const sim::Scenario& sc, sim::RunOptions opt = {}) {
-  const sim::AirsatModel m = sim::load_airsat_model("airsat");
+inline SimResult run_sim(const sim::AirsatModel& m, const rigfw::LqiGains<double>& g, const std::string& ref_csv, const sim::Scenario& sc,
+                         sim::RunOptions opt = {}) {
   std::istringstream in(ref_csv);
   io::CsvReader reader(in, "ref.csv");
   std::ostringstream out;
@@ -54,6 +62,11 @@ inline SimResult run_sim(const rigfw::LqiGains<double>& g, const std::string& re
   std::istringstream back(out.str());
   r.log = io::read_table(back, "run.csv");
   return r;
+}
+
+//! The same on share/rig/airsat.json.
+inline SimResult run_sim(const rigfw::LqiGains<double>& g, const std::string& ref_csv, const sim::Scenario& sc, sim::RunOptions opt = {}) {
+  return run_sim(sim::load_airsat_model("airsat"), g, ref_csv, sc, opt);
 }
 
 inline std::string read_file(const std::string& path) {

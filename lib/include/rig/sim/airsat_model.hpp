@@ -21,9 +21,11 @@ struct AirsatModel {
   // DEC 50/5 driver (5.1.3, 7.2.1)
   double driver_input_full_scale_V = 0, driver_speed_full_scale_rad_s = 0, driver_min_command_V = 0, driver_min_speed_rad_s = 0;
   double driver_speed_gain_V_per_rad_s = 0, driver_current_limit_A = 0;
+  bool driver_min_speed_keeps_direction = true; //!< at minimum speed the motor keeps the direction it turns (7.2.1)
   // board (5.1.3, 5.2, 7.2.2)
   double control_period_s = 0, countdown_s = 0, wheel_accel_max_rad_s2 = 0, motor_duty_max = 0, cutoff_torque_Nm = 0, cutoff_omega_error_rad_s = 0;
   double mahony_kp = 0, mahony_ki = 0;
+  bool wheel_integrates_ramped = true; //!< 5.1.3: the torque integrates from the ramped speed (no separate theoretical speed)
   // IMU (MPU-9250) and external tracker
   double gyro_noise_density = 0, gyro_bias_rad_s = 0, accel_noise_density = 0, accel_bias_m_s2 = 0, gravity_m_s2 = 0;
   double tracker_position_noise_m = 0, tracker_heading_noise_rad = 0, tracker_velocity_noise_m_s = 0, tracker_omega_noise_rad_s = 0, tracker_latency_s = 0;

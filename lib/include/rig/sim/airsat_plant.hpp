@@ -36,6 +36,7 @@ struct Surface {
 struct DriverInput {
   bool enabled = false;
   double set_rad_s = 0; //!< signed set speed, relative to the body
+  bool min_speed = false; //!< the set value is below the driver's minimum command (7.2.1)
 };
 
 //! Inputs held constant over one integration segment.
