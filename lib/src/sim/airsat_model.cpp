@@ -56,7 +56,12 @@ AirsatModel load_airsat_model(const std::string& name_or_path) {
   m.tank_pressure_Pa = r.get("gas", "tank_pressure_Pa", 0, 1e9);
   m.thruster_regulator_Pa = r.get("gas", "thruster_regulator_Pa", 0, 1e8);
   m.bearing_regulator_Pa = r.get("gas", "bearing_regulator_Pa", 0, 1e8);
-  const double bearings = r.get("gas", "bearings", 0, 100);
+  const double bearings = r.get("gas", "bearings", 1, 100);
+  m.bearings = bearings;
+  m.bearing_load_N = r.get("gas", "bearing_load_N", 1e-9, inf);
+  m.bearing_reference_gauge_Pa = r.get("gas", "bearing_reference_gauge_Pa", 1, 1e8);
+  m.foot_friction = r.get("feet", "friction_coefficient", 0, 10);
+  m.foot_radius_m = r.get("feet", "radius_m", 0, 10);
   const double flow_l_min = r.get("gas", "bearing_flow_l_per_min_anr", 0, 1e4);
   const double rho_anr = r.get("gas", "anr_density_kg_per_m3", 0, 100);
   // l/min ANR to kg/s

@@ -31,12 +31,18 @@ AirsatPlant::AirsatPlant(const AirsatModel& model, const Surface& surface, const
     scale_[j] = m_.nozzles_per_valve * (1.0 + errors_.asymmetry[j]);
   }
   // constants of derivative(), which runs about a million times a simulated 100 s
-  inv_mass_ = 1.0 / m_.mass_kg;
+  // Appendix A's 9.56 kg taken as the robot with a full tank (an estimate): the rest is dry mass
+  dry_mass_ = m_.mass_kg - full_tank_kg();
   inv_inertia_ = 1.0 / m_.inertia_kgm2;
   inv_wheel_inertia_ = 1.0 / m_.wheel_inertia_kgm2();
   inv_inductance_ = 1.0 / m_.inductance_H;
   tank_Pa_per_kg_ = m_.gas_constant * m_.gas_temperature_K / m_.tank_volume_m3;
   bearing_per_Pa_ = 1.0 / std::max(1.0, m_.bearing_regulator_Pa - m_.ambient_pressure_Pa);
+  // load capacity of all bearings per pascal of gauge supply (Table 3.1: 525 N each at 4 bar relative)
+  lift_N_per_Pa_ = m_.bearings * m_.bearing_load_N / m_.bearing_reference_gauge_Pa;
+  // the gas at which capacity equals weight: (g_kg k - p_amb) c = (m_dry + g_kg) g, below the regulator
+  const double k = tank_Pa_per_kg_, c = lift_N_per_Pa_, g = m_.gravity_m_s2;
+  lift_gas_kg_ = k * c > g ? (m_.ambient_pressure_Pa * c + dry_mass_ * g) / (k * c - g) : HUGE_VAL;
   const auto& G = surface_.slope_gradient_per_m;
   tilted_ = surface_.slope[0] != 0 || surface_.slope[1] != 0 || G[0][0] != 0 || G[0][1] != 0 || G[1][0] != 0 || G[1][1] != 0;
 }
@@ -60,6 +66,10 @@ double AirsatPlant::angular_momentum(const AirsatState& s) const {
   return m_.inertia_kgm2 * s.omega + m_.wheel_inertia_kgm2() * (s.omega + s.wheel_rad_s);
 }
 
+bool AirsatPlant::lifted(const AirsatState& s) const { return s.gas_kg > lift_gas_kg_; }
+
+double AirsatPlant::usable_gas_kg(const AirsatState& s) const { return std::max(0.0, s.gas_kg - lift_gas_kg_); }
+
 double AirsatPlant::driver_voltage(const AirsatState& s, const DriverInput& d, bool* limited) const {
   if (limited != nullptr) *limited = false;
   if (!d.enabled) return 0.0;
@@ -82,7 +92,24 @@ double AirsatPlant::driver_voltage(const AirsatState& s, const DriverInput& d, b
   return v;
 }
 
+AirsatPlant::Contact AirsatPlant::contact(const AirsatState& s) const {
+  Contact c;
+  c.on_feet = !lifted(s);
+  if (!c.on_feet) return c;
+  const double speed = std::hypot(s.vx, s.vy);
+  if (speed > 0) {
+    c.dir_x = s.vx / speed;
+    c.dir_y = s.vy / speed;
+  }
+  c.spin = s.omega > 0 ? 1.0 : (s.omega < 0 ? -1.0 : 0.0);
+  return c;
+}
+
 void AirsatPlant::derivative(const AirsatState& s, const AirsatInput& u, AirsatState& ds, AirsatOutputs* out) const {
+  eval(s, u, contact(s), ds, out);
+}
+
+void AirsatPlant::eval(const AirsatState& s, const AirsatInput& u, const Contact& contact, AirsatState& ds, AirsatOutputs* out) const {
   // tank (isothermal) and the thrusters' regulator: it passes the tank pressure once below its set point
   const double tank = s.gas_kg * tank_Pa_per_kg_;
   const double supply = std::min(m_.thruster_regulator_Pa, tank);
@@ -103,15 +130,18 @@ void AirsatPlant::derivative(const AirsatState& s, const AirsatInput& u, AirsatS
     fy += sn * fbx + c * fby;
   }
   // a tilted surface pushes down its slope: F = -m g grad h
+  const double mass = mass_kg(s);
   if (tilted_) {
     const auto& G = surface_.slope_gradient_per_m;
     const double sx = surface_.slope[0] + G[0][0] * s.x + G[0][1] * s.y;
     const double sy = surface_.slope[1] + G[1][0] * s.x + G[1][1] * s.y;
-    fx -= m_.mass_kg * m_.gravity_m_s2 * sx;
-    fy -= m_.mass_kg * m_.gravity_m_s2 * sy;
+    fx -= mass * m_.gravity_m_s2 * sx;
+    fy -= mass * m_.gravity_m_s2 * sy;
   }
-  // the bearings use gas while the tank can feed their regulator
-  if (tank > m_.ambient_pressure_Pa) flow += m_.bearing_flow_kg_s * std::min(1.0, (tank - m_.ambient_pressure_Pa) * bearing_per_Pa_);
+  // the bearings use gas while they lift the body, in proportion to their gauge supply below the
+  // regulator (Table 3.1); once they have lost their lift their faces seal on the surface
+  const bool lift = !contact.on_feet;
+  if (lift) flow += m_.bearing_flow_kg_s * std::min(1.0, (tank - m_.ambient_pressure_Pa) * bearing_per_Pa_);
   if (s.gas_kg <= 0) flow = 0;
 
   // motor (eq. 4.2.2): V = R i + L di/dt + ke w, C_m = kc i, (I_r + I_m) dw_abs/dt = C_m - Gamma w
@@ -122,14 +152,31 @@ void AirsatPlant::derivative(const AirsatState& s, const AirsatInput& u, AirsatS
   const double torque_motor = m_.kc_Nm_per_A * s.current_A;
   const double torque_wheel = torque_motor - m_.friction_Nm_per_rad_s * s.wheel_rad_s;
   // the body feels the reaction: I_b dw/dt = -C_w + disturbances
-  const double domega = (-torque_wheel + u.torque_ext_Nm - surface_.drag_Nm_per_rad_s * s.omega) * inv_inertia_;
+  double torque_body = -torque_wheel + u.torque_ext_Nm - surface_.drag_Nm_per_rad_s * s.omega;
+  // resting on its feet: Coulomb friction opposes the motion, or holds the body up to its limit
+  if (!lift) {
+    const double f_max = m_.foot_friction * mass * m_.gravity_m_s2;
+    if (contact.dir_x != 0 || contact.dir_y != 0) {
+      fx -= f_max * contact.dir_x;
+      fy -= f_max * contact.dir_y;
+    } else {
+      const double f = std::hypot(fx, fy);
+      const double keep = f > f_max ? 1.0 - f_max / f : 0.0;
+      fx *= keep;
+      fy *= keep;
+    }
+    const double t_max = f_max * m_.foot_radius_m;
+    if (contact.spin != 0) torque_body -= t_max * contact.spin;
+    else torque_body = std::abs(torque_body) > t_max ? torque_body - std::copysign(t_max, torque_body) : 0.0;
+  }
+  const double domega = torque_body * inv_inertia_;
   const double dwheel_abs = torque_wheel * inv_wheel_inertia_;
 
   ds.x = s.vx;
   ds.y = s.vy;
   ds.theta = s.omega;
-  ds.vx = fx * inv_mass_;
-  ds.vy = fy * inv_mass_;
+  ds.vx = fx / mass;
+  ds.vy = fy / mass;
   ds.omega = domega;
   ds.wheel_rad_s = dwheel_abs - domega;
   ds.current_A = di;
@@ -143,6 +190,7 @@ void AirsatPlant::derivative(const AirsatState& s, const AirsatInput& u, AirsatS
     out->fx_world_N = fx;
     out->fy_world_N = fy;
     out->gas_flow_kg_s = flow;
+    out->lifted = lift;
   }
 }
 
@@ -155,23 +203,33 @@ void AirsatPlant::advance(AirsatState& s, const AirsatInput& u, double h) const 
   AirsatState k1, k2, k3, k4;
   for (int i = 0; i < n; ++i) {
     // classical RK4
+    const Contact c = contact(s);
     const Vec y = pack(s);
-    derivative(s, u, k1);
+    eval(s, u, c, k1, nullptr);
     const Vec d1 = pack(k1);
     Vec t;
     for (std::size_t j = 0; j < y.size(); ++j) t[j] = y[j] + 0.5 * dt * d1[j];
-    derivative(unpack(t), u, k2);
+    eval(unpack(t), u, c, k2, nullptr);
     const Vec d2 = pack(k2);
     for (std::size_t j = 0; j < y.size(); ++j) t[j] = y[j] + 0.5 * dt * d2[j];
-    derivative(unpack(t), u, k3);
+    eval(unpack(t), u, c, k3, nullptr);
     const Vec d3 = pack(k3);
     for (std::size_t j = 0; j < y.size(); ++j) t[j] = y[j] + dt * d3[j];
-    derivative(unpack(t), u, k4);
+    eval(unpack(t), u, c, k4, nullptr);
     const Vec d4 = pack(k4);
     Vec r;
     for (std::size_t j = 0; j < y.size(); ++j) r[j] = y[j] + dt / 6.0 * (d1[j] + 2 * d2[j] + 2 * d3[j] + d4[j]);
     s = unpack(r);
     if (s.gas_kg < 0) s.gas_kg = 0;
+    // on its feet, a motion that friction turned back within the substep stopped in it; the body's
+    // rate stops without the wheel's absolute speed changing
+    if (c.on_feet) {
+      if ((c.dir_x != 0 || c.dir_y != 0) && s.vx * c.dir_x + s.vy * c.dir_y <= 0) s.vx = s.vy = 0;
+      if (c.spin != 0 && s.omega * c.spin <= 0) {
+        s.wheel_rad_s += s.omega;
+        s.omega = 0;
+      }
+    }
   }
 }
 

@@ -328,7 +328,7 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
   sum.gas_used_kg = gas0 - s.gas_kg;
   sum.gas_left_kg = s.gas_kg;
   const double rate = sum.duration_s > 0 ? sum.gas_used_kg / sum.duration_s : 0;
-  sum.time_left_s = rate > 0 ? sum.gas_left_kg / rate : HUGE_VAL;
+  sum.time_left_s = rate > 0 ? plant.usable_gas_kg(s) / rate : HUGE_VAL; // 0 once the bearings have lost their lift
   sum.final_state = rigfw::state_name(app.state());
   return sum;
 }

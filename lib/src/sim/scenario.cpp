@@ -195,9 +195,20 @@ Scenario parse(const io::Document& doc) {
 
 Scenario parse_scenario(const std::string& text, const std::string& name) { return parse(io::parse_json(text, name)); }
 
-Scenario load_scenario(const std::string& name_or_path) {
+namespace {
+
+// former names of shipped scenarios, still accepted
+std::string current_name(const std::string& name) {
+  if (name == "rotation-ideal-driver" || name == "rotation-ideal-driver.json") return "chapter4-model";
+  return name;
+}
+
+} // namespace
+
+Scenario load_scenario(const std::string& name_or_path_given) {
   namespace fs = std::filesystem;
-  if (fs::is_regular_file(name_or_path)) return parse(io::load_json(name_or_path));
+  if (fs::is_regular_file(name_or_path_given)) return parse(io::load_json(name_or_path_given));
+  const std::string name_or_path = current_name(name_or_path_given);
   // a bare name: share/rig/scenarios/NAME.json ($RIG_SHARE, installed, source tree)
   if (name_or_path.find('/') == std::string::npos) {
     std::vector<fs::path> dirs;
@@ -208,7 +219,7 @@ Scenario load_scenario(const std::string& name_or_path) {
       for (const auto& c : {d / "scenarios" / name_or_path, d / "scenarios" / (name_or_path + ".json")})
         if (fs::is_regular_file(c)) return parse(io::load_json(c.string()));
   }
-  throw Error(Exit::no_input, fmt::format("cannot find scenario '{}': not a file, nor a scenario in share/rig/scenarios", name_or_path));
+  throw Error(Exit::no_input, fmt::format("cannot find scenario '{}': not a file, nor a scenario in share/rig/scenarios", name_or_path_given));
 }
 
 } // namespace rig::sim

@@ -59,7 +59,7 @@ TEST_CASE("halving the physics step changes the sine trajectory by less than 1e-
 }
 
 TEST_CASE("30-degree rotation (7.2.1, Table 7.1 gains, the thesis's model driver): within 1 degree") {
-  rig::sim::Scenario sc = rig::sim::load_scenario("rotation-ideal-driver");
+  rig::sim::Scenario sc = rig::sim::load_scenario("chapter4-model");
   const auto r = run_sim(rig::test::table71_gains(), rig::test::rotation_ref(), sc);
   CHECK(r.summary.max_heading_error_rad < 1.0 * std::numbers::pi / 180);
   CHECK(r.col("theta").back() == doctest::Approx(std::numbers::pi / 6).epsilon(0.03));

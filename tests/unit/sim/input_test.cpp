@@ -65,8 +65,11 @@ TEST_CASE("scenario: unknown keys and bad values name their JSON path") {
   CHECK(code_of([&] { sc(R"({"schema":"rig.scenario/1","sensing":{"position":"gps"}})"); }, &msg) == Exit::data);
   CHECK(code_of([&] { sc(R"({"schema":"rig.scenario/1","events":[{"type":"force","t":1,"f_world_N":[1]}]})"); }, &msg) == Exit::data);
   CHECK(code_of([] { rig::sim::load_scenario("no-such-scenario"); }) == Exit::no_input);
-  for (const char* name : {"chapter7", "chapter7-cutoff", "rotation-ideal-driver", "imu-sensing"})
+  for (const char* name : {"chapter7", "chapter7-cutoff", "chapter4-model", "rotation-ideal-driver", "imu-sensing"})
     CHECK(code_of([&] { rig::sim::load_scenario(name); }) == Exit::ok);
+  // the former name reads the chapter 4 model's scenario
+  CHECK(rig::sim::load_scenario("rotation-ideal-driver").name == "chapter4-model");
+  CHECK_FALSE(rig::sim::load_scenario("rotation-ideal-driver").driver_min_speed);
 }
 
 TEST_CASE("a physics step that does not divide the control period is a usage error") {

@@ -51,7 +51,7 @@ TEST_CASE("the free body moves in a straight line at constant speed, whatever it
   s.vy = -0.02;
   s.omega = 0.4;
   s.wheel_rad_s = -100;
-  s.gas_kg = 0; // no bearing flow to track
+  s.gas_kg = plant.full_tank_kg(); // the bearings lift it; their flow exerts no force
   AirsatInput u;
   for (int k = 1; k <= 100000; ++k) {
     plant.advance(s, u, 1e-3);

@@ -98,6 +98,7 @@ TEST_CASE("a tilted table accelerates the free body down its slope") {
   tilt.slope = {0.001, -0.002};
   const rig::sim::AirsatPlant plant(m, tilt, {});
   rig::sim::AirsatState s, ds;
+  s.gas_kg = plant.full_tank_kg(); // on its bearings
   plant.derivative(s, rig::sim::AirsatInput{}, ds);
   CHECK(ds.vx == doctest::Approx(-m.gravity_m_s2 * 0.001));
   CHECK(ds.vy == doctest::Approx(m.gravity_m_s2 * 0.002));

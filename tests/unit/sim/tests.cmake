@@ -2,6 +2,7 @@ rig_add_unit_tests(sim
   ${CMAKE_CURRENT_LIST_DIR}/physics_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/airsat_run_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/chapter7_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/tank_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/input_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensing_faults_test.cpp)
 target_compile_definitions(unit_sim PRIVATE RIG_SIM_FIXTURES="${CMAKE_CURRENT_LIST_DIR}/fixtures")

@@ -15,6 +15,9 @@ struct AirsatModel {
   // gas (3.1.5, 3.1.6, Table 3.1)
   double tank_volume_m3 = 0, tank_pressure_Pa = 0, thruster_regulator_Pa = 0, bearing_regulator_Pa = 0;
   double bearing_flow_kg_s = 0; //!< all bearings together
+  double bearings = 0, bearing_load_N = 0, bearing_reference_gauge_Pa = 0; //!< load each carries at the reference pressure
+  // the bearings' faces on the surface once they have lost their lift
+  double foot_friction = 0, foot_radius_m = 0;
   // wheel and motor (Table 3.2, eq. 4.2.2)
   double disk_inertia_kgm2 = 0, rotor_inertia_kgm2 = 0, kc_Nm_per_A = 0, ke_V_per_rad_s = 0, resistance_ohm = 0, inductance_H = 0;
   double friction_Nm_per_rad_s = 0, nominal_torque_Nm = 0, supply_V = 0;

@@ -1,7 +1,10 @@
 #pragma once
 // The Airsat plant's continuous dynamics (thesis 4.2): planar rigid body, four valve-fed thruster
-// pairs, the gas tank behind two regulators, and the reaction wheel on a DC motor (eq. 4.2.2)
-// behind its speed-controlled driver. step(const Model&, State&, ...) style: the model is read-only.
+// pairs, the gas tank behind two regulators feeding them and the air bearings (3.1.3-3.1.6), and
+// the reaction wheel on a DC motor (eq. 4.2.2) behind its speed-controlled driver. The body's mass
+// falls with the gas used; once the bearings lose their lift it rests on its feet, with Coulomb
+// friction. step(const Model&, State&, ...) style: the model is read-only.
+#include <algorithm>
 #include <array>
 
 #include "rig/sim/airsat_model.hpp"
@@ -53,6 +56,7 @@ struct AirsatOutputs {
   bool motor_voltage_limited = false;
   double fx_world_N = 0, fy_world_N = 0; //!< total force on the body
   double gas_flow_kg_s = 0;
+  bool lifted = false; //!< the bearings carry the body
 };
 
 //! The plant: model, surface and thruster errors are fixed for a run.
@@ -73,17 +77,31 @@ class AirsatPlant {
   [[nodiscard]] double nominal_nozzle_thrust_N() const;
   //! Angular momentum of body plus wheel about the vertical axis (kg m^2/s).
   [[nodiscard]] double angular_momentum(const AirsatState& s) const;
+  //! The body's mass: the model's (with a full tank) less the gas used.
+  [[nodiscard]] double mass_kg(const AirsatState& s) const { return dry_mass_ + std::max(0.0, s.gas_kg); }
+  //! The bearings' load capacity at this tank pressure carries the body's weight.
+  [[nodiscard]] bool lifted(const AirsatState& s) const;
+  //! Gas above the amount at which the bearings lose their lift (what the flow can still use).
+  [[nodiscard]] double usable_gas_kg(const AirsatState& s) const;
   [[nodiscard]] const AirsatModel& model() const { return m_; }
 
  private:
+  // resting on the feet: the directions friction acts in, held over an RK4 substep (a sign that
+  // flipped between the stages would cancel in RK4's sum and never stop the body)
+  struct Contact {
+    bool on_feet = false;
+    double dir_x = 0, dir_y = 0, spin = 0; //!< unit direction of motion and sign of rotation; 0: at rest
+  };
+  [[nodiscard]] Contact contact(const AirsatState& s) const;
+  void eval(const AirsatState& s, const AirsatInput& u, const Contact& c, AirsatState& ds, AirsatOutputs* out) const;
   const NozzleFlow& flow_at(double p_Pa) const;
   AirsatModel m_;
   Surface surface_;
   ThrusterErrors errors_;
   NozzleGas gas_;
   double max_substep_s_;
-  double inv_mass_ = 0, inv_inertia_ = 0, inv_wheel_inertia_ = 0, inv_inductance_ = 0;
-  double tank_Pa_per_kg_ = 0, bearing_per_Pa_ = 0;
+  double dry_mass_ = 0, inv_inertia_ = 0, inv_wheel_inertia_ = 0, inv_inductance_ = 0;
+  double tank_Pa_per_kg_ = 0, bearing_per_Pa_ = 0, lift_N_per_Pa_ = 0, lift_gas_kg_ = 0;
   bool tilted_ = false;
   std::array<double, 4> dir_x_{}, dir_y_{}, scale_{};
   mutable double cached_p_ = -1;

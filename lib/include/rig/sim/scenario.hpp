@@ -43,7 +43,8 @@ struct Scenario {
 };
 
 //! Reads a scenario file (rig::io::find_model looks in share/rig/scenarios/ too); unknown keys,
-//! bad values and unknown names are data errors naming their JSON path.
+//! bad values and unknown names are data errors naming their JSON path. A former name of a
+//! shipped scenario (rotation-ideal-driver, now chapter4-model) reads the current one.
 Scenario load_scenario(const std::string& name_or_path);
 //! Parses a scenario document's text (for tests).
 Scenario parse_scenario(const std::string& text, const std::string& name);
