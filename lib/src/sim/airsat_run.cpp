@@ -50,6 +50,7 @@ airsat::Config<double> board_config(const AirsatModel& m, const AirsatPlant& pla
   c.motor.accel_max_rad_s2 = m.wheel_accel_max_rad_s2;
   c.motor.speed_full_scale_rad_s = m.driver_speed_full_scale_rad_s;
   c.motor.duty_max = m.motor_duty_max;
+  c.motor.integrate_ramped = m.wheel_integrates_ramped;
   c.motor.cutoff = cutoff;
   c.motor.cutoff_torque_Nm = m.cutoff_torque_Nm;
   c.motor.cutoff_omega_error_rad_s = m.cutoff_omega_error_rad_s;
@@ -68,6 +69,7 @@ DriverInput driver_input(const AirsatModel& m, const righost::MotorDriver<double
   const double v_in = pins.duty * m.driver_input_full_scale_V;
   const double speed = min_speed && v_in < m.driver_min_command_V ? m.driver_min_speed_rad_s : pins.duty * m.driver_speed_full_scale_rad_s;
   d.set_rad_s = pins.reverse ? -speed : speed;
+  d.min_speed = min_speed && v_in < m.driver_min_command_V;
   return d;
 }
 
@@ -353,7 +355,7 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
   sum.gas_used_kg = gas0 - s.gas_kg;
   sum.gas_left_kg = s.gas_kg;
   const double rate = sum.duration_s > 0 ? sum.gas_used_kg / sum.duration_s : 0;
-  sum.time_left_s = rate > 0 ? sum.gas_left_kg / rate : HUGE_VAL;
+  sum.time_left_s = rate > 0 ? plant.usable_gas_kg(s) / rate : HUGE_VAL; // 0 once the bearings have lost their lift
   sum.final_state = rigfw::state_name(app.state());
   return sum;
 }

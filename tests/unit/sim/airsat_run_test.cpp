@@ -59,7 +59,7 @@ TEST_CASE("halving the physics step changes the sine trajectory by less than 1e-
 }
 
 TEST_CASE("30-degree rotation (7.2.1, Table 7.1 gains, the thesis's model driver): within 1 degree") {
-  rig::sim::Scenario sc = rig::sim::load_scenario("rotation-ideal-driver");
+  rig::sim::Scenario sc = rig::sim::load_scenario("chapter4-model");
   const auto r = run_sim(rig::test::table71_gains(), rig::test::rotation_ref(), sc);
   CHECK(r.summary.max_heading_error_rad < 1.0 * std::numbers::pi / 180);
   CHECK(r.col("theta").back() == doctest::Approx(std::numbers::pi / 6).epsilon(0.03));
@@ -74,7 +74,12 @@ TEST_CASE("chapter 7: the driver's minimum speed makes the body limit-cycle at a
   const double before = peak_abs(r, "omega", 8, 20);
   CHECK(before > 0.7 * predicted);
   CHECK(before < 1.5 * predicted);
-  CHECK(peak_abs(r, "omega", 40, 64) > 0.7 * predicted);
+  // the push leaves its momentum in the wheel, far above the minimum-speed band: no cycle after it
+  // (chapter7_test.cpp holds the return)
+  const auto& t = r.col("t");
+  const auto& w = r.col("wheel_speed");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 40) REQUIRE(std::abs(w[i]) > 3 * m.driver_min_speed_rad_s);
 }
 
 TEST_CASE("chapter 7 cut-off: after the push settles the body's rate falls below 0.005 rad/s") {

@@ -1,6 +1,8 @@
 rig_add_unit_tests(sim
   ${CMAKE_CURRENT_LIST_DIR}/physics_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/airsat_run_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/chapter7_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/tank_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/input_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensing_faults_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reference_test.cpp
