@@ -89,7 +89,9 @@ TEST_CASE("the tracked runs of the thesis stay inside the envelope") {
 }
 
 TEST_CASE("settle time: a run that never settles has none") {
-  const auto ok = run_sim(rig::test::thesis_gains(), rig::test::thesis_sine_ref(), rig::sim::Scenario{});
+  // the sine on chapter 4's model settles (the DEC driver's minimum speed keeps a 0.02 rad/s
+  // heading cycle of about 2 degrees, outside the default 1-degree band: chapter 7)
+  const auto ok = run_sim(rig::test::thesis_gains(), rig::test::thesis_sine_ref(), rig::sim::load_scenario("chapter4-model"));
   REQUIRE(ok.summary.settle_time_s.has_value());
   CHECK(*ok.summary.settle_time_s <= ok.summary.running_s);
   // a band no run can meet

@@ -75,7 +75,10 @@ TEST_CASE("actuation off, the tank emptied: the body glides while the bearings l
 }
 
 TEST_CASE("the mass falls with the gas used: a constant force accelerates the emptying body more") {
-  const rig::sim::AirsatModel m = rig::sim::load_airsat_model("airsat");
+  rig::sim::AirsatModel m = rig::sim::load_airsat_model("airsat");
+  // a free body pulled for 800 s leaves the tracking envelope (it is about mass, not tracking)
+  m.envelope_position_error_m = 1e6;
+  m.envelope_speed_m_s = 10;
   const rig::sim::AirsatPlant plant(m, {}, {});
   const double f = 0.01, t_end = 800;
   const rig::sim::Scenario sc = rig::sim::parse_scenario(
