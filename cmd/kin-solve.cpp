@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     app.add_flag("--integrate", opts.integrate, "with --inverse: also the pose x, y, theta over t");
     std::string units = "rim";
     app.add_option("--units", units, "wheel speed columns: rim (leg<l>_wheel, m/s) or motor (leg<l>_wheel_rad_s, leg<l>_motor_rad_s)")
-        ->check(CLI::IsMember({"rim", "motor"}))
+        ->check(rig::io::one_of({"rim", "motor"}))
         ->type_name("rim|motor")
         ->capture_default_str();
     app.add_option("--centre", centre, "the body point X,Y (m) the twist is given at; spinning turns about it")

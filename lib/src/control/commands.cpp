@@ -89,6 +89,11 @@ int run_design(const DesignOptions& o, const std::string& provenance) {
     d.integral_scale = *o.integral_scale;
   }
   const Gains g = design_gains(d);
+  // a scale near the largest double overflows the integral gains: refuse it rather than write null
+  for (const Eigen::MatrixXd* M : {&g.solution.K, &g.K_state, &g.K_integral})
+    if (!M->allFinite())
+      fail_operation(fmt::format("the gains overflow a double (integral scale {}): expected a smaller --integral-scale",
+                                 io::number_for_message(d.integral_scale)));
   if (o.format == "header") {
     io::Output out(o.output);
     out.stream() << gains_header(g, HeaderOptions{.generator = generator(provenance), .name = o.prefix, .scalar = o.scalar,

@@ -37,6 +37,7 @@ std::vector<double> row_major(const Eigen::MatrixXd& M) {
 Eigen::MatrixXd without_negligible(const Eigen::MatrixXd& K) {
   Eigen::MatrixXd out = K;
   const double largest = K.size() > 0 ? K.cwiseAbs().maxCoeff() : 0.0;
+  if (!std::isfinite(largest)) return out; // nothing is negligible beside an overflow (refused by the caller)
   for (Eigen::Index i = 0; i < out.size(); ++i)
     if (std::abs(out(i)) < negligible_gain * largest) out(i) = 0.0;
   return out;

@@ -86,7 +86,8 @@ bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 std::filesystem::path find_model(const std::string& name_or_path) {
   namespace fs = std::filesystem;
-  if (fs::is_regular_file(name_or_path)) return name_or_path;
+  std::error_code ec;
+  if (fs::is_regular_file(name_or_path, ec)) return name_or_path;
   const bool bare = name_or_path.find('/') == std::string::npos;
   if (bare) {
     std::vector<fs::path> dirs;
@@ -95,7 +96,7 @@ std::filesystem::path find_model(const std::string& name_or_path) {
     dirs.emplace_back(RIG_SOURCE_SHARE_DIR);
     for (const auto& d : dirs) {
       for (const auto& candidate : {d / name_or_path, d / (name_or_path + ".json")})
-        if (fs::is_regular_file(candidate)) return candidate;
+        if (fs::is_regular_file(candidate, ec)) return candidate;
     }
   }
   throw Error(Exit::no_input, fmt::format("cannot find model '{}': not a file, nor a model in share/rig ($RIG_SHARE, {})",

@@ -28,11 +28,13 @@ std::string_view trim(std::string_view s, std::size_t& lead) {
 }
 
 std::string list_columns(const std::vector<std::string>& columns) {
+  // each name clipped, and at most 40 of them, so a message stays a line
   std::string out;
-  for (const auto& c : columns) {
+  for (std::size_t i = 0; i < columns.size() && i < 40; ++i) {
     if (!out.empty()) out += ", ";
-    out += c;
+    out += clip_text(columns[i]);
   }
+  if (columns.size() > 40) out += fmt::format(" and {} more", columns.size() - 40);
   return out;
 }
 
@@ -215,7 +217,7 @@ void CsvReader::parse_row(std::string_view line) {
     }
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
     if (!options_.allow_nonfinite && !std::isfinite(v))
-      fail_data(fmt::format("{} in column '{}': expected a finite number", std::isnan(v) ? "NaN" : "infinity", columns_[i]),
+      fail_data(fmt::format("{} in column '{}': expected a finite number", std::isnan(v) ? "NaN" : "infinity", clip_text(columns_[i])),
                 Where{name_, line_, cell_cols_[i]});
     values_[i] = v;
     if (i + 1 < n) {
@@ -223,21 +225,21 @@ void CsvReader::parse_row(std::string_view line) {
         fail_data(fmt::format("row has {} values, expected {} ({})", i + 1, n, list_columns(columns_)),
                   Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
       if (*p != ',')
-        fail_data(fmt::format("unexpected text after the number in column '{}': expected ','", columns_[i]),
+        fail_data(fmt::format("unexpected text after the number in column '{}': expected ','", clip_text(columns_[i])),
                   Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
       ++p;
     } else if (p < end) {
       if (*p == ',')
         fail_data(fmt::format("row has more than {} values ({})", n, list_columns(columns_)),
                   Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
-      fail_data(fmt::format("unexpected text after the number in column '{}'", columns_[i]),
+      fail_data(fmt::format("unexpected text after the number in column '{}'", clip_text(columns_[i])),
                 Where{name_, line_, static_cast<std::size_t>(p - line.data()) + 1});
     }
   }
   if (increasing_) {
     const double t = values_[*increasing_];
     if (have_last_ && !(t > last_increasing_))
-      fail_data(fmt::format("'{}' is {} after {}: expected it to increase strictly", columns_[*increasing_], t, last_increasing_),
+      fail_data(fmt::format("'{}' is {} after {}: expected it to increase strictly", clip_text(columns_[*increasing_]), t, last_increasing_),
                 Where{name_, line_, cell_cols_[*increasing_]});
     last_increasing_ = t;
     have_last_ = true;
@@ -252,7 +254,7 @@ std::optional<std::size_t> CsvReader::find(std::string_view name) const {
 
 std::size_t CsvReader::require(std::string_view name) const {
   if (auto i = find(name)) return *i;
-  fail_data(fmt::format("no column '{}' in the input; it has: {}", name, list_columns(columns_)), Where{name_});
+  fail_data(fmt::format("no column '{}' in the input; it has: {}", clip_text(name), list_columns(columns_)), Where{name_});
 }
 
 void CsvReader::require_increasing(std::size_t column) { increasing_ = column; }

@@ -112,8 +112,7 @@ CsvWriter::CsvWriter(std::ostream& out, Options options)
 }
 
 CsvWriter::~CsvWriter() {
-  if (spill_ != nullptr) std::fclose(spill_); // a tmpfile: removed as it closes
-  // a run that throws: stop the worker and discard what is queued
+  // a run that throws: stop the worker and discard what is queued, then the spilled part
   if (buf_->worker.joinable()) {
     {
       const std::lock_guard lock(buf_->m);
@@ -123,6 +122,7 @@ CsvWriter::~CsvWriter() {
     buf_->to_worker.notify_one();
     buf_->worker.join();
   }
+  if (spill_ != nullptr) std::fclose(spill_); // a tmpfile: removed as it closes
 }
 
 void CsvWriter::comment(std::string_view text) {
@@ -208,34 +208,25 @@ void CsvWriter::format_row(std::span<const double> values) {
   }
 }
 
-// `t` with --precision: at least that many digits, and more where fewer would not keep the
-// printed t strictly above the previous row's printed t, or would move it by half the step from
-// the previous row or more (so that rounding up cannot overtake the next row); the first row,
-// and any row where no such text exists, by the shortest text that reads back exactly
+// `t` with --precision: at least that many digits, and more where fewer would not read back
+// strictly above the previous row's printed t, or would read back above this row's t (so that
+// rounding up cannot overtake a later row, whatever the steps); the shortest text that reads
+// back exactly always qualifies
 void CsvWriter::format_time(double t) {
   char text[max_number_chars + 8];
-  const auto* end = static_cast<const char*>(nullptr);
+  const char* end = nullptr;
   double back = t;
-  if (have_last_t_) {
-    const double half_step = 0.5 * (t - last_t_exact_);
-    for (int digits = options_.precision; digits < 17 && end == nullptr; ++digits) {
-      const auto r = fmt::format_to_n(text, sizeof text - 1, "{:.{}g}", t == 0.0 ? 0.0 : t, digits);
-      *r.out = '\0';
-      back = std::strtod(text, nullptr);
-      if (back > last_t_ && std::abs(back - t) < half_step) end = r.out;
-    }
-  } else {
-    const auto r = fmt::format_to_n(text, sizeof text - 1, "{:.{}g}", t == 0.0 ? 0.0 : t, options_.precision);
+  for (int digits = options_.precision; digits < 17 && end == nullptr; ++digits) {
+    const auto r = fmt::format_to_n(text, sizeof text - 1, "{:.{}g}", t == 0.0 ? 0.0 : t, digits);
     *r.out = '\0';
     back = std::strtod(text, nullptr);
-    if (back == t) end = r.out;
+    if ((!have_last_t_ || back > last_t_) && back <= t) end = r.out;
   }
   if (end == nullptr) {
     end = write_shortest(text, t);
     back = t;
   }
   last_t_ = back;
-  last_t_exact_ = t;
   have_last_t_ = true;
   buf_->text.append(static_cast<const char*>(text), end);
 }

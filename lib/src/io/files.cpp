@@ -46,7 +46,9 @@ Input::Input(const std::string& path) {
     in_ = &std::cin;
     name_ = "<stdin>";
     struct stat st {};
-    regular_ = ::fstat(STDIN_FILENO, &st) == 0 && S_ISREG(st.st_mode);
+    const bool known = ::fstat(STDIN_FILENO, &st) == 0;
+    if (known && S_ISDIR(st.st_mode)) throw Error(Exit::no_input, "standard input is a directory: expected a file or a pipe");
+    regular_ = known && S_ISREG(st.st_mode);
     return;
   }
   struct stat st {};
@@ -62,7 +64,8 @@ Input::Input(const std::string& path) {
 
 // a temporary file in `folder` (mkstemp: a fresh name, never someone else's file)
 void Output::open_temp(const fs::path& folder, const std::string& stem) {
-  std::string pattern = (folder / fmt::format(".{}.XXXXXX", stem)).string();
+  // the stem is cut so a name near the file system's limit still leaves room for the suffix
+  std::string pattern = (folder / fmt::format(".{}.XXXXXX", stem.substr(0, 40))).string();
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0) return; // temp_ stays empty: the caller decides
   ::close(fd);

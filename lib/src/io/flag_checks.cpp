@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace rig::io {
 
@@ -91,6 +93,17 @@ CLI::Validator c_identifier() {
         return {};
       },
       "ID", "c_identifier");
+}
+
+CLI::Validator one_of(std::initializer_list<std::string_view> words) {
+  std::vector<std::string> list(words.begin(), words.end());
+  return CLI::Validator(
+      [list](std::string& text) -> std::string {
+        for (const auto& w : list)
+          if (text == w) return {};
+        return fmt::format("'{}' is not one of: {}", clip_text(text), fmt::join(list, ", "));
+      },
+      "WORD", "one_of");
 }
 
 namespace {

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "rig/io/flag_checks.hpp"
 #include "rig/kin/solve.hpp"
 
 namespace rig::kin {
@@ -14,8 +15,10 @@ namespace detail {
 
 std::size_t need(const io::CsvReader& reader, std::string_view name, std::string_view needed_by) {
   if (const auto i = reader.find(name)) return *i;
-  fail_data(fmt::format("no column '{}' in the input: {} needs it; the input has: {}", name, needed_by,
-                        fmt::join(reader.columns(), ", ")),
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < reader.columns().size() && i < 40; ++i) names.push_back(io::clip_text(reader.columns()[i]));
+  if (reader.columns().size() > 40) names.push_back(fmt::format("and {} more", reader.columns().size() - 40));
+  fail_data(fmt::format("no column '{}' in the input: {} needs it; the input has: {}", name, needed_by, fmt::join(names, ", ")),
             Where{reader.name()});
 }
 

@@ -1,6 +1,9 @@
 // Nice ticks (axis.hpp): 1-2-5 steps at k * step, and labels in one format per axis.
 #include "rig/plot/axis.hpp"
 
+#include "rig/io/error.hpp"
+#include "rig/io/flag_checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -90,6 +93,10 @@ std::vector<std::string> tick_labels(const Ticks& ticks) {
 }
 
 Range padded(Range data, double pad) {
+  // an axis whose padded span overflows a double cannot be drawn (its ticks would be inf)
+  if (!std::isfinite((data.hi / 4 - data.lo / 4) * 4 * (1 + 2 * pad)))
+    fail_data(fmt::format("values from {} to {} span more than one axis can hold: expected a span below 1e308",
+                          io::number_for_message(data.lo), io::number_for_message(data.hi)));
   if (!(data.span() > 0)) {
     const double half = data.lo == 0 ? 1.0 : std::fabs(data.lo) * 0.1;
     return {data.lo - half, data.hi + half};

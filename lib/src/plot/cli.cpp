@@ -26,7 +26,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 std::vector<std::string> columns(const std::string& option, const std::string& value) {
   auto out = split(value, ',');
   for (const auto& c : out)
-    if (c.empty()) fail_usage(fmt::format("{} '{}': expected column names separated by commas", option, value));
+    if (c.empty()) fail_usage(fmt::format("{} '{}': expected column names separated by commas", option, io::clip_text(value)));
   return out;
 }
 
@@ -107,7 +107,7 @@ void finish(const CLI::App& app, CommandLine& cl) {
   for (const auto& p : cl.panels) cl.plot.panels.push_back(columns("--panel", p));
   for (const auto& p : cl.xy) {
     const auto c = columns("--xy", p);
-    if (c.size() != 2) fail_usage(fmt::format("--xy '{}': expected two columns X,Y", p));
+    if (c.size() != 2) fail_usage(fmt::format("--xy '{}': expected two columns X,Y", io::clip_text(p)));
     cl.plot.paths.push_back({c[0], c[1]});
   }
   // each --hline goes to the panel defined last before it on the command line
@@ -125,7 +125,7 @@ void finish(const CLI::App& app, CommandLine& cl) {
       const auto colon = text.find(':');
       double value = 0;
       if (!read_number(std::string_view(text).substr(0, colon), value))
-        fail_usage(fmt::format("--hline '{}': expected a number, optionally followed by :LABEL", text));
+        fail_usage(fmt::format("--hline '{}': expected a number, optionally followed by :LABEL", io::clip_text(text)));
       cl.plot.hlines.push_back({panel, HLine{value, colon == std::string::npos ? "" : text.substr(colon + 1)}});
     }
   }
@@ -134,7 +134,7 @@ void finish(const CLI::App& app, CommandLine& cl) {
   double w = 0, h = 0;
   if (x == std::string::npos || !read_number(std::string_view(cl.size).substr(0, x), w) ||
       !read_number(std::string_view(cl.size).substr(x + 1), h))
-    fail_usage(fmt::format("--size '{}': expected WIDTHxHEIGHT in pixels, e.g. 800x600", cl.size));
+    fail_usage(fmt::format("--size '{}': expected WIDTHxHEIGHT in pixels, e.g. 800x600", io::clip_text(cl.size)));
   cl.output.page.width_px = w;
   cl.output.page.height_px = h;
 }

@@ -54,14 +54,14 @@ std::string choose_format(const OutputOptions& output, bool stdout_is_terminal) 
   static const std::vector<std::string> known{"svg", "png", "pdf", "text"};
   if (!output.format.empty()) {
     if (std::find(known.begin(), known.end(), output.format) == known.end())
-      fail_usage(fmt::format("unknown --format '{}': expected svg, png, pdf or text", output.format));
+      fail_usage(fmt::format("unknown --format '{}': expected svg, png, pdf or text", io::clip_text(output.format)));
     return output.format;
   }
   if (output.path.empty() || output.path == "-") return stdout_is_terminal ? "text" : "svg";
   std::string ext = std::filesystem::path(output.path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".svg" || ext == ".png" || ext == ".pdf") return ext.substr(1);
-  fail_usage(fmt::format("cannot tell the format of '{}' from its extension: use .svg, .png or .pdf, or --format", output.path));
+  fail_usage(fmt::format("cannot tell the format of '{}' from its extension: use .svg, .png or .pdf, or --format", io::clip_text(output.path, 100)));
 }
 
 int run_log_plot(const PlotOptions& plot, const OutputOptions& output, std::istream& in, std::ostream& out,

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "rig/io/error.hpp"
+#include "rig/io/flag_checks.hpp"
 
 namespace rig::sim {
 
@@ -31,12 +32,13 @@ void check_run_streams(const std::string& reference, const std::string& gains, c
   if (summary == "-")
     fail_usage("--summary -: standard output already carries the log; give the summary a file name (--summary run.json)");
   if (!summary.empty() && same_file(summary, STDOUT_FILENO, Clash::not_char_device))
-    fail_usage(fmt::format("--summary {}: that is the file standard output writes the log to; give the summary a file of its own", summary));
+    fail_usage(fmt::format("--summary {}: that is the file standard output writes the log to; give the summary a file of its own", rig::io::clip_text(summary, 100)));
   // one reader of standard input
-  const bool ref_on_stdin = reference.empty() || reference == "-";
-  if (ref_on_stdin && (gains == "-" || same_file(gains, STDIN_FILENO, Clash::not_regular_file)))
+  const bool ref_on_stdin = reference.empty() || reference == "-" || same_file(reference, STDIN_FILENO, Clash::not_regular_file);
+  const bool gains_on_stdin = gains == "-" || same_file(gains, STDIN_FILENO, Clash::not_regular_file);
+  if (ref_on_stdin && gains_on_stdin)
     fail_usage(fmt::format("--gains {} and the reference both read standard input: give the reference as a file argument "
-                           "(sim-run airsat --gains - ref.csv) or the gains as a file", gains));
+                           "(sim-run airsat --gains - ref.csv) or the gains as a file", rig::io::clip_text(gains, 100)));
 }
 
 } // namespace rig::sim

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "rig/io/flag_checks.hpp"
 #include "rig/io/json.hpp"
 
 namespace rig::sim {
@@ -207,7 +208,8 @@ std::string current_name(const std::string& name) {
 
 Scenario load_scenario(const std::string& name_or_path_given) {
   namespace fs = std::filesystem;
-  if (fs::is_regular_file(name_or_path_given)) return parse(io::load_json(name_or_path_given));
+  std::error_code ec; // a name too long for the file system is just not found
+  if (fs::is_regular_file(name_or_path_given, ec)) return parse(io::load_json(name_or_path_given));
   const std::string name_or_path = current_name(name_or_path_given);
   // a bare name: share/rig/scenarios/NAME.json ($RIG_SHARE, installed, source tree)
   if (name_or_path.find('/') == std::string::npos) {
@@ -217,9 +219,10 @@ Scenario load_scenario(const std::string& name_or_path_given) {
     dirs.emplace_back(RIG_SOURCE_SHARE_DIR);
     for (const auto& d : dirs)
       for (const auto& c : {d / "scenarios" / name_or_path, d / "scenarios" / (name_or_path + ".json")})
-        if (fs::is_regular_file(c)) return parse(io::load_json(c.string()));
+        if (fs::is_regular_file(c, ec)) return parse(io::load_json(c.string()));
   }
-  throw Error(Exit::no_input, fmt::format("cannot find scenario '{}': not a file, nor a scenario in share/rig/scenarios", name_or_path_given));
+  throw Error(Exit::no_input, fmt::format("cannot find scenario '{}': not a file, nor a scenario in share/rig/scenarios",
+                                          io::clip_text(name_or_path_given, 100)));
 }
 
 } // namespace rig::sim

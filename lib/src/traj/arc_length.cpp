@@ -61,6 +61,8 @@ Rule integrate(const Curve& c, double a, double b) {
 }
 
 class ArcLengthPath final : public Path {
+  static constexpr std::size_t max_panels = std::size_t{1} << 20;
+
  public:
   ArcLengthPath(std::shared_ptr<const Curve> curve, double rel_tol) : curve_(std::move(curve)) {
     const double end = curve_->tau_end();
@@ -68,6 +70,8 @@ class ArcLengthPath final : public Path {
     constexpr int initial = 64; // enough panels that the first guess of tau(s) is close
     double estimate = 0;
     for (int i = 0; i < initial; ++i) estimate += integrate(*curve_, end * i / initial, end * (i + 1) / initial).kronrod;
+    if (!std::isfinite(estimate))
+      fail_operation("cannot measure the curve: its length overflows a double; expected smaller scales or a shorter --t-end");
     const double tol = rel_tol * estimate;
     // adaptive bisection: a panel is kept when its Kronrod and Gauss estimates agree
     tau_.push_back(0);
@@ -105,6 +109,10 @@ class ArcLengthPath final : public Path {
       speed_.push_back(curve_->velocity(b).norm());
       return;
     }
+    // a curve that needs this many panels oscillates faster than any trajectory can follow
+    if (tau_.size() + static_cast<std::size_t>(depth) > max_panels)
+      fail_operation(fmt::format("cannot measure the curve: it needs more than {} panels for its arc length; expected a "
+                                 "smaller --omega, --t-end or scale", max_panels));
     const double m = 0.5 * (a + b);
     refine(a, m, 0.5 * tol, depth + 1);
     refine(m, b, 0.5 * tol, depth + 1);

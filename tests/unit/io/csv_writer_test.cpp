@@ -156,6 +156,23 @@ TEST_CASE("writer: with --precision, t keeps the digits that keep it strictly in
   CHECK(out.str().find("\n100,0.333\n100.05,0.333\n100.1,0.333\n") != std::string::npos);
 }
 
+TEST_CASE("writer: with --precision, t stays increasing over uneven steps too") {
+  // 1.96 at 1 digit rounds up to 2, past the next row's 1.97
+  for (int precision = 1; precision <= 6; ++precision) {
+    std::ostringstream out;
+    CsvWriter w(out, CsvWriter::Options{.precision = precision});
+    w.header({"t"});
+    for (double t : {0.0, 1.0, 1.96, 1.97, 2.5, 2.5000001, 1e6, 1e6 + 0.01, 1e6 + 0.011}) w.row({t});
+    w.finish();
+    std::istringstream in(out.str());
+    CsvReader r(in, "out.csv");
+    r.require_increasing(0);
+    std::size_t rows = 0;
+    while (r.next()) ++rows;
+    CHECK(rows == 9);
+  }
+}
+
 TEST_CASE("writer: hold_all keeps even a table larger than hold_bytes off the output until finish") {
   std::ostringstream out;
   std::string whole;

@@ -133,8 +133,7 @@ class CsvWriter {
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
   std::size_t t_column_ = static_cast<std::size_t>(-1);
-  double last_t_ = 0.0;       // the previous row's t as printed
-  double last_t_exact_ = 0.0; // and as it was
+  double last_t_ = 0.0; // the previous row's t as printed
   bool have_last_t_ = false;
   bool streaming_ = false;
 };

@@ -3,6 +3,7 @@
 // ("--jmax: 0 is out of range: expected a number > 0"). Every numeric flag of every program
 // takes one, so nan, inf, 1e400, -1 for a count and a 400-digit range never reach the library.
 #include <array>
+#include <initializer_list>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -41,6 +42,9 @@ CLI::Validator c_identifier();
 CLI::Validator point_check();
 //! The two numbers of a text that passed point_check().
 std::array<double, 2> parse_point(std::string_view text);
+
+//! The text is one of `words` (the message clips what was given and lists what is expected).
+CLI::Validator one_of(std::initializer_list<std::string_view> words);
 
 //! Why `text` is not a finite number (empty when it is one; the value in `v`).
 std::string parse_finite(std::string_view text, double& v);
