@@ -106,25 +106,25 @@ CLI::Validator one_of(std::initializer_list<std::string_view> words) {
       "WORD", "one_of");
 }
 
-namespace {
-// why "X,Y" is not a point (empty when it is one)
 std::string point_problem(std::string_view text, std::array<double, 2>& xy) {
   const auto comma = text.find(',');
-  if (comma == std::string_view::npos || text.find(',', comma + 1) != std::string_view::npos)
-    return fmt::format("'{}' is not a point: expected X,Y (two numbers and one comma)", clip_text(text));
-  for (int k = 0; k < 2; ++k) {
-    const auto part = k == 0 ? text.substr(0, comma) : text.substr(comma + 1);
-    if (auto why = parse_finite(part, xy[static_cast<std::size_t>(k)]); !why.empty())
-      return fmt::format("{} in '{}': expected X,Y of two finite numbers", why, clip_text(text));
+  if (comma == std::string_view::npos) return "no comma";
+  if (text.find(',', comma + 1) != std::string_view::npos) return "more than one comma";
+  for (std::size_t k = 0; k < 2; ++k) {
+    auto part = k == 0 ? text.substr(0, comma) : text.substr(comma + 1);
+    while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
+    while (!part.empty() && part.back() == ' ') part.remove_suffix(1);
+    if (auto why = parse_finite(part, xy[k]); !why.empty()) return why;
   }
   return {};
 }
-} // namespace
 
 CLI::Validator point_check() {
   return CLI::Validator([](std::string& text) -> std::string {
     std::array<double, 2> xy{};
-    return point_problem(text, xy);
+    const auto why = point_problem(text, xy);
+    if (why.empty()) return {};
+    return fmt::format("'{}' is not a point ({}): expected X,Y of two finite numbers", clip_text(text), why);
   }, "X,Y", "point_check");
 }
 

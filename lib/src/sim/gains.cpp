@@ -1,5 +1,7 @@
 #include "rig/sim/gains.hpp"
 
+#include "rig/control/design.hpp"
+
 #include <cmath>
 #include <iostream>
 
@@ -23,14 +25,6 @@ void names(const io::Document& doc, const char* key, std::initializer_list<const
   if (!ok) fail_data(fmt::format("/{} is {}: the airsat board expects {}", key, v.dump(), expected), Where{doc.name});
 }
 
-// entries under 1e-15 of the matrix's largest are rounding residue of the solver where the
-// decoupled plant gives exact zeros (lqi-gains writes them as 0 since it learnt the same rule)
-void zero_residue(Eigen::MatrixXd& k) {
-  const double largest = k.cwiseAbs().maxCoeff();
-  for (Eigen::Index i = 0; i < k.size(); ++i)
-    if (std::abs(k.data()[i]) < gain_residue_ratio * largest) k.data()[i] = 0;
-}
-
 } // namespace
 
 rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_period_s) {
@@ -46,8 +40,9 @@ rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_perio
   }
   Eigen::MatrixXd ks = io::matrix(doc, io::member(doc, doc.json, "K_state", ""), "/K_state", 3, 6);
   Eigen::MatrixXd ki = io::matrix(doc, io::member(doc, doc.json, "K_integral", ""), "/K_integral", 3, 3);
-  zero_residue(ks);
-  zero_residue(ki);
+  // gains files of older versions carry the solver's residue where the plant gives exact zeros
+  ks = control::without_negligible(ks);
+  ki = control::without_negligible(ki);
   rigfw::LqiGains<double> g;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 6; ++c) g.K_state[r][c] = ks(r, c);

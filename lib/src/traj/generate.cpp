@@ -1,5 +1,6 @@
 // gen-trajectory's job: the subcommand and flags become a plan of moves, which is sampled,
 // optionally filtered, and written as CSV, JSON or a C header.
+#include <array>
 #include <cmath>
 #include <istream>
 #include <limits>
@@ -17,13 +18,6 @@
 namespace rig::traj {
 
 namespace {
-
-// a coordinate of a point: why it is not a finite number (empty when it is one)
-std::string parse_coordinate(std::string_view text, double& v) {
-  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  return io::parse_finite(text, v);
-}
 
 void check_rate_limit(double value, const char* flag) {
   if (!(value > 0)) fail_usage(fmt::format("{} {} is not positive; expected a limit > 0", flag, value));
@@ -57,11 +51,8 @@ std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, cons
 } // namespace
 
 Vec2 parse_point(const std::string& text, const std::string& flag) {
-  const auto comma = text.find(',');
-  double v[2] = {0, 0};
-  std::string why = comma == std::string::npos ? "no comma" : "";
-  for (int i = 0; i < 2 && why.empty(); ++i)
-    why = parse_coordinate(i == 0 ? std::string_view(text).substr(0, comma) : std::string_view(text).substr(comma + 1), v[i]);
+  std::array<double, 2> v{};
+  const std::string why = io::point_problem(text, v);
   if (!why.empty())
     fail_usage(fmt::format("{} '{}' is not a point ({}); expected X,Y with two finite numbers in m (e.g. 1.5,-2)", flag,
                            io::clip_text(text), why));

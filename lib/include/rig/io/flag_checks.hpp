@@ -40,6 +40,9 @@ CLI::Validator c_identifier();
 
 //! The text is a point "X,Y" of two finite numbers (one argument: it never takes the next one).
 CLI::Validator point_check();
+//! Why `text` is not a point "X,Y" (blanks around each number allowed): "no comma", or what is
+//! wrong with a coordinate; empty when it is one, its numbers in `xy`.
+std::string point_problem(std::string_view text, std::array<double, 2>& xy);
 //! The two numbers of a text that passed point_check().
 std::array<double, 2> parse_point(std::string_view text);
 

@@ -7,10 +7,6 @@
 
 namespace rig::sim {
 
-//! An entry smaller than this times the largest of its matrix is set to zero (the rule lqi-gains
-//! applies when it writes; gains files of older versions still carry such residue, e.g. 1e-28).
-constexpr double gain_residue_ratio = 1e-15;
-
 //! Checks the document's shape (states, inputs, integrated outputs, K_state 3x6, K_integral 3x3)
 //! and that a discrete design's dt matches the board's control period; zeroes residue entries.
 rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_period_s);
