@@ -57,7 +57,7 @@ CLI::Validator number_check(NumberRange r) {
         if (below || above) return fmt::format("{} is out of range: expected {}", clip_text(text), expected);
         return {};
       },
-      "NUMBER", "number_check");
+      "", "number_check");
 }
 
 CLI::Validator finite_number() { return number_check({}); }
@@ -77,7 +77,7 @@ CLI::Validator integer_between(long long lo, long long hi) {
         if (errno == ERANGE || v < lo || v > hi) return fmt::format("{} is out of range: expected {}", clip_text(text), expected);
         return {};
       },
-      "INTEGER", "integer_between");
+      "", "integer_between");
 }
 
 CLI::Validator c_identifier() {
@@ -92,7 +92,7 @@ CLI::Validator c_identifier() {
                              clip_text(text));
         return {};
       },
-      "ID", "c_identifier");
+      "", "c_identifier");
 }
 
 CLI::Validator one_of(std::initializer_list<std::string_view> words) {
@@ -103,7 +103,7 @@ CLI::Validator one_of(std::initializer_list<std::string_view> words) {
           if (text == w) return {};
         return fmt::format("'{}' is not one of: {}", clip_text(text), fmt::join(list, ", "));
       },
-      "WORD", "one_of");
+      "", "one_of");
 }
 
 std::string point_problem(std::string_view text, std::array<double, 2>& xy) {
@@ -125,7 +125,7 @@ CLI::Validator point_check() {
     const auto why = point_problem(text, xy);
     if (why.empty()) return {};
     return fmt::format("'{}' is not a point ({}): expected X,Y of two finite numbers", clip_text(text), why);
-  }, "X,Y", "point_check");
+  }, "", "point_check");
 }
 
 std::array<double, 2> parse_point(std::string_view text) {
