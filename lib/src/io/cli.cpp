@@ -70,9 +70,21 @@ void parse(CLI::App& app, int argc, char** argv) {
 }
 
 std::string provenance(std::string_view program, int argc, char** argv) {
-  std::string out = fmt::format("# {} {}", program, rig::version);
-  for (int i = 1; i < argc; ++i) out += ' ' + shell_quote(argv[i]);
+  return Provenance::of(program, argc, argv).comment();
+}
+
+std::string Provenance::text() const {
+  std::string out = fmt::format("{} {}", program, rig::version);
+  for (const auto& a : args) out += ' ' + shell_quote(a);
   return out;
+}
+
+std::string Provenance::comment() const { return "# " + text(); }
+
+Provenance Provenance::of(std::string_view program, int argc, char** argv) {
+  Provenance p{std::string(program), {}};
+  for (int i = 1; i < argc; ++i) p.args.emplace_back(argv[i]);
+  return p;
 }
 
 CLI::Option* add_precision_option(CLI::App& app, int& precision) {

@@ -14,6 +14,7 @@
 #include "rig/io/error.hpp"
 #include "rig/io/files.hpp"
 #include "rig/io/flag_checks.hpp"
+#include "rig/io/streams.hpp"
 
 namespace rig::io {
 
