@@ -1,6 +1,6 @@
 # Benchmark programs; the timing itself is done by bench/*.sh side by side with a peer.
 add_executable(bench-csv-cat csv_cat.cpp)
-target_link_libraries(bench-csv-cat PRIVATE rig)
+target_link_libraries(bench-csv-cat PRIVATE rig_cli rig)
 set_target_properties(bench-csv-cat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 
 # each module may add its own bench programs in bench/<module>.cmake

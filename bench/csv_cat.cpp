@@ -2,12 +2,12 @@
 // the job `mlr --csv cat` does; bench/csv-io.sh times the two side by side.
 #include <iostream>
 
-#include "rig/io/cli.hpp"
+#include "rig/cli/program.hpp"
 #include "rig/io/csv.hpp"
 
 int main() {
   std::ios::sync_with_stdio(false);
-  return rig::io::run_program("bench-csv-cat", [] {
+  return rig::cli::run_program("bench-csv-cat", [] {
     rig::io::CsvReader reader(std::cin, "<stdin>");
     rig::io::CsvWriter writer(std::cout, rig::io::CsvWriter::Options{.hold_bytes = 1u << 20});
     writer.header(reader.columns());

@@ -11,12 +11,13 @@
 #include <fmt/format.h>
 
 #include "rig/control/design.hpp"
-#include "rig/io/cli.hpp"
+#include "rig/cli/program.hpp"
+#include "rig/io/data.hpp"
 
 int main(int argc, char** argv) {
-  return rig::io::run_program("bench-lqi-design", [&] {
+  return rig::cli::run_program("bench-lqi-design", [&] {
     const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 2000;
-    const rig::control::Design d = rig::control::read_design(rig::io::load_json(rig::io::find_model("airsat-lqi").string()));
+    const rig::control::Design d = rig::control::read_design(rig::io::load_json(rig::io::find_data("airsat-lqi", rig::io::DataKind::design).string()));
     std::vector<double> us;
     us.reserve(static_cast<std::size_t>(reps));
     double sink = 0;

@@ -1,7 +1,8 @@
-# rig_add_program(NAME): cmd/NAME.cpp linked to the library, installed with its man page.
+# rig_add_program(NAME): cmd/NAME.cpp linked to the library and the programs' CLI helpers
+# (rig_cli, the only user of CLI11), installed with its man page.
 function(rig_add_program name)
   add_executable(${name} ${CMAKE_SOURCE_DIR}/cmd/${name}.cpp)
-  target_link_libraries(${name} PRIVATE rig)
+  target_link_libraries(${name} PRIVATE rig_cli rig)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${CMAKE_SOURCE_DIR}/man/man1/${name}.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   set_property(GLOBAL APPEND PROPERTY RIG_PROGRAMS ${name})
@@ -14,6 +15,8 @@ function(rig_add_unit_tests module)
   target_link_libraries(${target} PRIVATE rig doctest::doctest)
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit ${CMAKE_SOURCE_DIR}/lib/src)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # the golden files of tests/cli, for the programs' jobs called in-process
+  target_compile_definitions(${target} PRIVATE RIG_CLI_CASES="${CMAKE_SOURCE_DIR}/tests/cli")
   add_test(NAME unit.${module} COMMAND ${target})
   set_tests_properties(unit.${module} PROPERTIES ENVIRONMENT "RIG_SHARE=${CMAKE_SOURCE_DIR}/share/rig")
 endfunction()

@@ -1,21 +1,31 @@
 // gen-trajectory: planar reference trajectories as CSV (t,s,x,y,theta,vx,vy,omega,ax,ay,alpha).
-// Thin main: the flags of each shape, then one call to rig::traj::generate.
+// Thin main: the flags of each shape as typed options, then one call to rig::traj::gen_trajectory.
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "rig/io/cli.hpp"
-#include "rig/io/flag_checks.hpp"
+#include "rig/cli/program.hpp"
+#include "rig/cli/traj_flags.hpp"
+#include "rig/cli/validators.hpp"
 #include "rig/traj/generate.hpp"
 
 namespace {
 
-using rig::io::finite_number;
-using rig::io::non_negative_number;
-using rig::io::positive_number;
+using rig::cli::finite_number;
+using rig::cli::non_negative_number;
+using rig::cli::positive_number;
+
+//! The flags given as text, converted once parsing is done.
+struct Texts {
+  std::string from = "0,0", to = "1,0", center, at = "0,0";
+  std::vector<std::string> through, points;
+  std::string heading = "tangent", format = "csv", scalar = "float";
+};
 
 // the timing, heading, filter and output flags every shape takes
-void add_common(CLI::App& sub, rig::traj::GenerateOptions& o, std::string& output) {
+void add_common(CLI::App& sub, rig::traj::GenTrajectoryOptions& o, Texts& t) {
   sub.add_option("--vmax", o.limits.v_max, "top speed along the path, m/s")
       ->check(positive_number())
       ->capture_default_str()
@@ -39,33 +49,50 @@ void add_common(CLI::App& sub, rig::traj::GenerateOptions& o, std::string& outpu
   sub.add_option("--duration", o.duration_s, "total time, s: the end pose is held up to it (default: the motion's end)")
       ->check(non_negative_number())
       ->group("Timing");
-  sub.add_option("--heading", o.heading, "theta along a path: tangent or fixed:RAD")->capture_default_str()->group("Heading");
-  sub.add_option("--omega-max", o.omega_max, "largest heading rate, rad/s")->check(positive_number())->group("Heading");
-  sub.add_option("--alpha-max", o.alpha_max, "largest heading acceleration, rad/s^2")->check(positive_number())->group("Heading");
+  sub.add_option("--heading", t.heading, "theta along a path: tangent or fixed:RAD")->capture_default_str()->group("Heading");
+  sub.add_option("--omega-max", o.heading.omega_max, "largest heading rate, rad/s")->check(positive_number())->group("Heading");
+  sub.add_option("--alpha-max", o.heading.alpha_max, "largest heading acceleration, rad/s^2")->check(positive_number())->group("Heading");
   sub.add_option("--filter-hz", o.filter_hz, "zero-phase 2nd-order Butterworth low-pass of the velocities, cutoff in Hz")
       ->check(positive_number())
       ->group("Output");
-  sub.add_option("--format", o.format, "csv, json (rig.trajectory/1) or header (C, const float arrays)")
+  sub.add_option("--format", t.format, "csv, json (rig.trajectory/1) or header (C, const float arrays)")
       ->capture_default_str()
       ->group("Output");
   sub.add_option("--name,--prefix", o.name, "prefix of the C header's identifiers")
-      ->check(rig::io::c_identifier())
+      ->check(rig::cli::c_identifier())
       ->capture_default_str()
       ->group("Output");
-  sub.add_option("--scalar", o.scalar, "the C header's type: float or double")
+  sub.add_option("--scalar", t.scalar, "the C header's type: float or double")
       ->capture_default_str()
       ->group("Output");
-  sub.add_option("-o,--output", output, "output file (default: stdout)")->group("Output");
-  rig::io::add_precision_option(sub, o.precision)->group("Output");
+  sub.add_option("-o,--output", o.output, "output file (default: stdout)")->group("Output");
+  rig::cli::add_precision_option(sub, o.precision)->group("Output");
+}
+
+// the texts as values, in the order the flags' checks have always run
+void convert(const Texts& t, rig::traj::GenTrajectoryOptions& o) {
+  using rig::cli::parse_point;
+  o.format = rig::cli::parse_format(t.format);
+  o.scalar = rig::io::parse_c_scalar(t.scalar);
+  const double omega_max = o.heading.omega_max, alpha_max = o.heading.alpha_max;
+  o.heading = rig::cli::parse_heading(t.heading);
+  o.heading.omega_max = omega_max;
+  o.heading.alpha_max = alpha_max;
+  o.from = parse_point(t.from, "--from");
+  o.to = parse_point(t.to, "--to");
+  o.at = parse_point(t.at, "--at");
+  if (!t.center.empty()) o.center = parse_point(t.center, "--center");
+  for (const auto& p : t.through) o.through.push_back(parse_point(p, "--through"));
+  o.points = rig::cli::parse_points(t.points, o.input);
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
-  return rig::io::run_program("gen-trajectory", [&] {
-    rig::traj::GenerateOptions o;
-    std::string output = "-";
+  return rig::cli::run_program("gen-trajectory", [&] {
+    rig::traj::GenTrajectoryOptions o;
+    Texts t;
     CLI::App app{"gen-trajectory: planar reference trajectories (t,s,x,y,theta,vx,vy,omega,ax,ay,alpha; SI, world frame)"};
     app.require_subcommand(1);
     app.footer(
@@ -78,18 +105,18 @@ int main(int argc, char** argv) {
         "See gen-trajectory(1).");
 
     auto* line = app.add_subcommand("line", "a straight line");
-    line->add_option("--from", o.from, "start point X,Y in m")->capture_default_str();
-    line->add_option("--to", o.to, "end point X,Y in m")->required();
+    line->add_option("--from", t.from, "start point X,Y in m")->capture_default_str();
+    line->add_option("--to", t.to, "end point X,Y in m")->required();
 
     auto* arc = app.add_subcommand("arc", "a circular arc: by three points, or by center, radius and angles");
-    arc->add_option("--through", o.through, "three points X,Y X,Y X,Y on the arc, in order")->expected(3);
-    arc->add_option("--center", o.center, "center X,Y in m");
+    arc->add_option("--through", t.through, "three points X,Y X,Y X,Y on the arc, in order")->expected(3);
+    arc->add_option("--center", t.center, "center X,Y in m");
     arc->add_option("--radius", o.radius_m, "radius in m")->check(positive_number());
     arc->add_option("--start", o.start_rad, "polar angle of the start point about the center, rad")->check(finite_number());
     arc->add_option("--sweep", o.sweep_rad, "angle turned, rad (positive counter-clockwise)")->check(finite_number());
 
     auto* poly = app.add_subcommand("polyline", "straight legs through waypoints, corners blended by arcs");
-    poly->add_option("--points", o.points, "waypoints X,Y X,Y ... (default: a CSV with columns x,y on stdin)");
+    poly->add_option("--points", t.points, "waypoints X,Y X,Y ... (default: a CSV with columns x,y on stdin)");
     poly->add_option("--radius", o.blend_radius_m, "corner blend radius in m (0: stop at each corner)")
         ->check(non_negative_number())
         ->capture_default_str();
@@ -108,21 +135,17 @@ int main(int argc, char** argv) {
 
     auto* rotate = app.add_subcommand("rotate", "a turn in place by a trapezoid in --omega-max and --alpha-max");
     rotate->add_option("--angle", o.angle_rad, "angle to turn, rad (positive counter-clockwise)")->check(finite_number())->required();
-    rotate->add_option("--at", o.at, "position X,Y in m")->capture_default_str();
+    rotate->add_option("--at", t.at, "position X,Y in m")->capture_default_str();
     rotate->add_option("--theta", o.theta0_rad, "heading at the start, rad")->check(finite_number())->capture_default_str();
 
     auto* hold = app.add_subcommand("hold", "stay put for --duration");
-    hold->add_option("--at", o.at, "position X,Y in m")->capture_default_str();
+    hold->add_option("--at", t.at, "position X,Y in m")->capture_default_str();
     hold->add_option("--theta", o.theta0_rad, "heading, rad")->check(finite_number())->capture_default_str();
 
-    for (auto* sub : {line, arc, poly, sine, parabola, rotate, hold}) add_common(*sub, o, output);
-    rig::io::parse(app, argc, argv);
-    o.shape = app.get_subcommands().front()->get_name();
-
-    rig::io::Input in(o.shape == "polyline" && o.points.empty() ? o.input : std::string("-"));
-    rig::io::Output out(output);
-    rig::traj::generate(o, in.stream(), in.name(), out.stream(), rig::io::provenance("gen-trajectory", argc, argv));
-    out.commit();
-    return 0;
+    for (auto* sub : {line, arc, poly, sine, parabola, rotate, hold}) add_common(*sub, o, t);
+    rig::cli::parse(app, argc, argv);
+    o.shape = rig::cli::parse_shape(app.get_subcommands().front()->get_name());
+    convert(t, o);
+    return rig::traj::gen_trajectory(o, {std::cin, std::cout, std::cerr, rig::io::Provenance::of("gen-trajectory", argc, argv)});
   });
 }

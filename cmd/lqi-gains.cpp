@@ -1,13 +1,28 @@
 // lqi-gains: LQR/LQI gains, Riccati solvers and ZOH discretization (man lqi-gains).
 #include <iostream>
 
+#include <fmt/format.h>
+
+#include "rig/cli/program.hpp"
+#include "rig/cli/validators.hpp"
 #include "rig/control/commands.hpp"
-#include "rig/io/cli.hpp"
+#include "rig/io/error.hpp"
 #include "rig/io/flag_checks.hpp"
+
+namespace {
+
+// --format json|header
+rig::control::GainsFormat gains_format(const std::string& text) {
+  if (text == "json") return rig::control::GainsFormat::json;
+  if (text == "header") return rig::control::GainsFormat::header;
+  rig::fail_usage(fmt::format("--format '{}' is not known; expected json or header", rig::io::clip_text(text)));
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
-  return rig::io::run_program("lqi-gains", [&] {
+  return rig::cli::run_program("lqi-gains", [&] {
     CLI::App app{"lqi-gains: LQR/LQI gains, CARE/DARE solvers and ZOH discretization"};
     app.footer(R"(examples:
   lqi-gains design airsat-lqi > gains.json           the thesis's Airsat LQI design
@@ -20,8 +35,9 @@ exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing 
     rig::control::DesignOptions design;
     rig::control::RiccatiOptions care, dare;
     rig::control::C2dOptions c2d;
+    std::string format = "json", scalar = "float";
     int precision = 0;
-    rig::io::add_precision_option(app, precision);
+    rig::cli::add_precision_option(app, precision);
     // the top level alone with --plant designs that plant's default (lqi-gains --plant airsat)
     app.add_option("--plant", design.plant, "design this plant's default LQI (as 'design --plant')")->type_name("NAME");
 
@@ -31,15 +47,15 @@ exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing 
         ->type_name("NAME");
     d->add_option("--dt", design.dt_s, "sample period in s for a discrete design (0: continuous)")
         ->type_name("S")
-        ->check(rig::io::non_negative_number());
+        ->check(rig::cli::non_negative_number());
     d->add_option("--integral-scale", design.integral_scale, "multiply K_integral by K > 0 after the solve (default 1)")
         ->type_name("K")
-        ->check(rig::io::positive_number());
-    d->add_option("--format", design.format, "json (rig.gains/1) or header (C)");
+        ->check(rig::cli::positive_number());
+    d->add_option("--format", format, "json (rig.gains/1) or header (C)");
     d->add_option("--prefix,--name", design.prefix, "C identifier prefix for --format header (default: PLANT)")
         ->type_name("ID")
-        ->check(rig::io::c_identifier());
-    d->add_option("--scalar", design.scalar, "the header's type: float (default) or double");
+        ->check(rig::cli::c_identifier());
+    d->add_option("--scalar", scalar, "the header's type: float (default) or double");
     d->add_option("-o,--output", design.output, "output file (default stdout)")->type_name("FILE");
 
     auto* c = app.add_subcommand("care", "solve A'X + XA - (XB+N) R^-1 (B'X+N') + Q = 0 (rig.riccati/1 in)");
@@ -50,17 +66,21 @@ exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing 
     q->add_option("-o,--output", dare.output, "output file (default stdout)")->type_name("FILE");
     auto* z = app.add_subcommand("c2d", "ZOH discretization of a rig.lti/1 model (A, B)");
     z->add_option("model", c2d.input, "model file (default stdin)")->type_name("FILE");
-    z->add_option("--dt", c2d.dt_s, "sample period in s (default: the model's dt)")->type_name("S")->check(rig::io::positive_number());
+    z->add_option("--dt", c2d.dt_s, "sample period in s (default: the model's dt)")->type_name("S")->check(rig::cli::positive_number());
     z->add_option("-o,--output", c2d.output, "output file (default stdout)")->type_name("FILE");
-    for (auto* sub : {d, c, q, z}) rig::io::add_precision_option(*sub, precision);
+    for (auto* sub : {d, c, q, z}) rig::cli::add_precision_option(*sub, precision);
 
-    rig::io::parse(app, argc, argv);
-    const std::string prov = rig::io::provenance("lqi-gains", argc, argv);
+    rig::cli::parse(app, argc, argv);
+    const rig::io::Streams streams{std::cin, std::cout, std::cerr, rig::io::Provenance::of("lqi-gains", argc, argv)};
     design.precision = care.precision = dare.precision = c2d.precision = precision;
-    if (c->parsed()) return rig::control::run_care(care, prov);
-    if (q->parsed()) return rig::control::run_dare(dare, prov);
-    if (z->parsed()) return rig::control::run_c2d(c2d, prov);
-    if (d->parsed() || !design.plant.empty()) return rig::control::run_design(design, prov);
+    if (c->parsed()) return rig::control::lqi_gains_care(care, streams);
+    if (q->parsed()) return rig::control::lqi_gains_dare(dare, streams);
+    if (z->parsed()) return rig::control::lqi_gains_c2d(c2d, streams);
+    if (d->parsed() || !design.plant.empty()) {
+      design.format = gains_format(format);
+      design.scalar = rig::io::parse_c_scalar(scalar);
+      return rig::control::lqi_gains_design(design, streams);
+    }
     // no subcommand: the help on stderr, a usage error
     std::cerr << app.help();
     return 2;

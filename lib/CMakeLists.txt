@@ -9,7 +9,7 @@ target_include_directories(rig PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(rig
-  PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 rig_firmware_core
+  PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json rig_firmware_core
   PRIVATE Boost::boost PkgConfig::CAIRO Threads::Threads)
 target_compile_definitions(rig PRIVATE
   RIG_SOURCE_SHARE_DIR="${CMAKE_SOURCE_DIR}/share/rig"

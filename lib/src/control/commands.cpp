@@ -8,7 +8,8 @@
 #include "rig/control/design.hpp"
 #include "rig/control/zoh.hpp"
 #include "rig/io/c_header.hpp"
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
+#include "rig/io/files.hpp"
 #include "rig/io/flag_checks.hpp"
 
 namespace rig::control {
@@ -18,25 +19,21 @@ namespace {
 using io::Document;
 using io::Json;
 
-void write(const std::string& output, OrderedJson doc, int precision) {
+void write(const std::string& output, std::ostream& standard_output, OrderedJson doc, int precision) {
   round_numbers(doc, precision);
-  io::Output out(output);
+  io::Output out(output, standard_output);
   write_document(out.stream(), doc);
   out.commit();
 }
 
 // a JSON document from a path or stdin
-Document read_input(const std::string& input) {
-  io::Input in(input);
+Document read_input(const std::string& input, std::istream& standard_input) {
+  io::Input in(input, standard_input);
   return io::read_json(in.stream(), in.name());
 }
 
-std::string generator(const std::string& provenance) {
-  return provenance.rfind("# ", 0) == 0 ? provenance.substr(2) : provenance;
-}
-
-int run_riccati(const RiccatiOptions& o, const std::string& provenance, bool discrete) {
-  const Document doc = read_input(o.input);
+int run_riccati(const RiccatiOptions& o, const io::Streams& streams, bool discrete) {
+  const Document doc = read_input(o.input, streams.in);
   io::require_schema(doc, "rig.riccati/1");
   const Json& j = doc.json;
   RiccatiProblem p;
@@ -56,20 +53,18 @@ int run_riccati(const RiccatiOptions& o, const std::string& provenance, bool dis
   out["residual"] = s.residual;
   out["iterations"] = s.iterations;
   out["refinements"] = s.refinements;
-  out["generator"] = generator(provenance);
-  write(o.output, std::move(out), o.precision);
+  out["generator"] = streams.provenance.text();
+  write(o.output, streams.out, std::move(out), o.precision);
   return 0;
 }
 
 } // namespace
 
-int run_design(const DesignOptions& o, const std::string& provenance) {
-  if (o.format != "json" && o.format != "header")
-    fail_usage(fmt::format("--format '{}' is not known; expected json or header", io::clip_text(o.format)));
-  (void)io::parse_c_scalar(o.scalar);
+int lqi_gains_design(const DesignOptions& o, const io::Streams& streams) {
   Design d;
   if (!o.document.empty()) {
-    io::Document doc = o.document == "-" ? read_input("-") : read_input(io::find_model(o.document).string());
+    io::Document doc = o.document == "-" ? read_input("-", streams.in)
+                                         : read_input(io::find_data(o.document, io::DataKind::design).string(), streams.in);
     if (o.document != "-") doc.name = o.document; // diagnostics and output name the document as given
     d = read_design(doc);
     if (!o.plant.empty()) d.plant = load_plant(o.plant);
@@ -94,24 +89,25 @@ int run_design(const DesignOptions& o, const std::string& provenance) {
     if (!M->allFinite())
       fail_operation(fmt::format("the gains overflow a double (integral scale {}): expected a smaller --integral-scale",
                                  io::number_for_message(d.integral_scale)));
-  if (o.format == "header") {
-    io::Output out(o.output);
-    out.stream() << gains_header(g, HeaderOptions{.generator = generator(provenance), .name = o.prefix, .scalar = o.scalar,
+  if (o.format == GainsFormat::header) {
+    io::Output out(o.output, streams.out);
+    const std::string scalar = o.scalar == io::CScalar::double_type ? "double" : "float";
+    out.stream() << gains_header(g, HeaderOptions{.generator = streams.provenance.text(), .name = o.prefix, .scalar = scalar,
                                                   .precision = o.precision});
     out.commit();
     return 0;
   }
-  OrderedJson doc = gains_json(g, generator(provenance));
+  OrderedJson doc = gains_json(g, streams.provenance.text());
   doc["design"] = d.source.empty() ? OrderedJson(nullptr) : OrderedJson(d.source);
-  write(o.output, std::move(doc), o.precision);
+  write(o.output, streams.out, std::move(doc), o.precision);
   return 0;
 }
 
-int run_care(const RiccatiOptions& o, const std::string& provenance) { return run_riccati(o, provenance, false); }
-int run_dare(const RiccatiOptions& o, const std::string& provenance) { return run_riccati(o, provenance, true); }
+int lqi_gains_care(const RiccatiOptions& o, const io::Streams& streams) { return run_riccati(o, streams, false); }
+int lqi_gains_dare(const RiccatiOptions& o, const io::Streams& streams) { return run_riccati(o, streams, true); }
 
-int run_c2d(const C2dOptions& o, const std::string& provenance) {
-  const Document doc = read_input(o.input);
+int lqi_gains_c2d(const C2dOptions& o, const io::Streams& streams) {
+  const Document doc = read_input(o.input, streams.in);
   io::require_schema(doc, "rig.lti/1");
   const Json& j = doc.json;
   const Eigen::MatrixXd A = io::matrix(doc, io::member(doc, j, "A", ""), "/A");
@@ -134,8 +130,8 @@ int run_c2d(const C2dOptions& o, const std::string& provenance) {
   if (j.contains("D")) out["D"] = OrderedJson::parse(j["D"].dump());
   out["dt"] = dt;
   out["discretization"] = "zoh";
-  out["generator"] = generator(provenance);
-  write(o.output, std::move(out), o.precision);
+  out["generator"] = streams.provenance.text();
+  write(o.output, streams.out, std::move(out), o.precision);
   return 0;
 }
 

@@ -7,7 +7,7 @@
 #include "rig/control/design.hpp"
 #include "rig/control/lqr.hpp"
 #include "rig/control/zoh.hpp"
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
 
 namespace rig::control {
 
@@ -120,7 +120,7 @@ Design read_design(const Document& doc) {
 Design default_design(const Plant& plant) {
   std::filesystem::path path;
   try {
-    path = io::find_model(plant.name + "-lqi");
+    path = io::find_data(plant.name + "-lqi", io::DataKind::design);
   } catch (const Error&) {
     fail_usage(fmt::format("no default design for the plant \"{}\" (no {}-lqi.json in share/rig): give a design document",
                            plant.name, plant.name));

@@ -2,7 +2,7 @@
 #include <fmt/format.h>
 
 #include "rig/control/plant.hpp"
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
 
 namespace rig::control {
 
@@ -141,7 +141,7 @@ StateSpace joint_model(const JointParameters& p) {
 }
 
 Plant load_plant(const std::string& name_or_path) {
-  const auto path = io::find_model(name_or_path);
+  const auto path = io::find_data(name_or_path, io::DataKind::model);
   return from_model(io::load_json(path.string()));
 }
 

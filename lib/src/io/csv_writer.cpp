@@ -132,6 +132,10 @@ void CsvWriter::comment(std::string_view text) {
   fmt::format_to(out, "{}\n", text);
 }
 
+void CsvWriter::comments(std::span<const std::string> received, const Provenance& provenance) {
+  comments(received, provenance.comment());
+}
+
 void CsvWriter::comments(std::span<const std::string> received, std::string_view provenance) {
   for (const auto& c : received) comment(c);
   comment(provenance);

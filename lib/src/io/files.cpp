@@ -41,10 +41,16 @@ std::string reason(int err) { return err == EACCES || err == EPERM ? "permission
 
 } // namespace
 
-Input::Input(const std::string& path) {
+Input::Input(const std::string& path) : Input(path, std::cin) {}
+
+Input::Input(const std::string& path, std::istream& standard_input) {
   if (path.empty() || path == "-") {
-    in_ = &std::cin;
+    in_ = &standard_input;
     name_ = "<stdin>";
+    if (&standard_input != &std::cin) {
+      regular_ = true; // a stream in memory is whole from the start
+      return;
+    }
     struct stat st {};
     const bool known = ::fstat(STDIN_FILENO, &st) == 0;
     if (known && S_ISDIR(st.st_mode)) throw Error(Exit::no_input, "standard input is a directory: expected a file or a pipe");
@@ -79,7 +85,9 @@ void Output::open_temp(const fs::path& folder, const std::string& stem) {
   }
 }
 
-Output::Output(const std::string& path) : out_(&std::cout), name_("<stdout>") {
+Output::Output(const std::string& path) : Output(path, std::cout) {}
+
+Output::Output(const std::string& path, std::ostream& standard_output) : out_(&standard_output), name_("<stdout>") {
   if (path.empty() || path == "-") return;
   name_ = path;
   struct stat st {};
@@ -139,8 +147,8 @@ Output::~Output() {
 void Output::commit() {
   if (committed_) return;
   if (mode_ == Mode::standard_output) {
-    std::cout.flush();
-    if (!std::cout) fail_io("cannot write the output");
+    out_->flush();
+    if (!*out_) fail_io("cannot write the output");
     committed_ = true;
     return;
   }

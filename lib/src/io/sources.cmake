@@ -5,7 +5,8 @@ target_sources(rig PRIVATE
   src/io/csv_writer.cpp
   src/io/table.cpp
   src/io/json.cpp
-  src/io/cli.cpp
+  src/io/provenance.cpp
+  src/io/data.cpp
   src/io/files.cpp
   src/io/flag_checks.cpp
   src/io/c_header.cpp)

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
 
 namespace rig::kin {
 
@@ -91,7 +91,7 @@ Model parse_model(const io::Document& doc) {
 }
 
 Model load_model(const std::string& name_or_path) {
-  return parse_model(io::load_json(io::find_model(name_or_path).string()));
+  return parse_model(io::load_json(io::find_data(name_or_path, io::DataKind::model).string()));
 }
 
 } // namespace rig::kin

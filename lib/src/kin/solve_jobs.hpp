@@ -11,13 +11,13 @@ namespace rig::kin::detail {
 
 //! v, vn, omega -> leg<l>_steer, leg<l>_wheel (or _wheel_rad_s, _motor_rad_s), flags, scale.
 int forward_twist(const SolveOptions& options, const Model& model, io::CsvReader& reader, io::CsvWriter& writer,
-                  std::ostream& err, std::string_view provenance);
+                  std::ostream& err, const io::Provenance& provenance);
 //! leg<l>_steer, leg<l>_wheel -> v, vn, omega, residual (and x, y, theta with --integrate).
 int inverse_twist(const SolveOptions& options, const Model& model, io::CsvReader& reader, io::CsvWriter& writer,
-                  std::string_view provenance);
+                  const io::Provenance& provenance);
 //! z, roll, pitch -> leg<l>_theta1, leg<l>_theta2.
-int forward_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& writer, std::string_view provenance);
+int forward_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& writer, const io::Provenance& provenance);
 //! leg<l>_theta1, leg<l>_theta2 -> z, roll, pitch, residual.
-int inverse_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& writer, std::string_view provenance);
+int inverse_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& writer, const io::Provenance& provenance);
 
 } // namespace rig::kin::detail

@@ -5,7 +5,7 @@
 
 namespace rig::kin::detail {
 
-int forward_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& writer, std::string_view provenance) {
+int forward_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& writer, const io::Provenance& provenance) {
   const std::size_t iz = need(reader, "z", "--posture (z, roll, pitch)");
   const std::size_t iroll = need(reader, "roll", "--posture (z, roll, pitch)");
   const std::size_t ipitch = need(reader, "pitch", "--posture (z, roll, pitch)");
@@ -38,7 +38,7 @@ int forward_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& wr
   return 0;
 }
 
-int inverse_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& writer, std::string_view provenance) {
+int inverse_posture(const Model& model, io::CsvReader& reader, io::CsvWriter& writer, const io::Provenance& provenance) {
   std::array<std::size_t, 2 * leg_count> ij{};
   for (int l = 0; l < leg_count; ++l) {
     ij[static_cast<std::size_t>(2 * l)] = need(reader, leg_column(l, "theta1"), "--posture --inverse");

@@ -36,7 +36,7 @@ void print_summary(std::ostream& err, const Model& model, const Counts& c, bool 
 } // namespace
 
 int forward_twist(const SolveOptions& options, const Model& model, io::CsvReader& reader, io::CsvWriter& writer,
-                  std::ostream& err, std::string_view provenance) {
+                  std::ostream& err, const io::Provenance& provenance) {
   // the body twist (v, vn, omega), or a world-frame trajectory (theta, vx, vy, omega) as
   // gen-trajectory writes it, rotated into the body frame: v = cos(theta) vx + sin(theta) vy,
   // vn = -sin(theta) vx + cos(theta) vy
@@ -121,7 +121,7 @@ int forward_twist(const SolveOptions& options, const Model& model, io::CsvReader
 }
 
 int inverse_twist(const SolveOptions& options, const Model& model, io::CsvReader& reader, io::CsvWriter& writer,
-                  std::string_view provenance) {
+                  const io::Provenance& provenance) {
   const bool motor = options.units == Units::motor;
   std::array<std::size_t, leg_count> isteer{}, iwheel{};
   for (int l = 0; l < leg_count; ++l) {

@@ -7,11 +7,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
-#include <ostream>
+#include <iostream>
 
 #include <fmt/format.h>
 
-#include "rig/io/cli.hpp"
+#include "rig/io/files.hpp"
+#include "rig/io/flag_checks.hpp"
 #include "rig/plot/preview.hpp"
 
 namespace rig::plot {
@@ -50,57 +51,55 @@ std::string log_label(const PlotOptions& plot, std::size_t i) {
 
 } // namespace
 
-std::string choose_format(const OutputOptions& output, bool stdout_is_terminal) {
-  static const std::vector<std::string> known{"svg", "png", "pdf", "text"};
-  if (!output.format.empty()) {
-    if (std::find(known.begin(), known.end(), output.format) == known.end())
-      fail_usage(fmt::format("unknown --format '{}': expected svg, png, pdf or text", io::clip_text(output.format)));
-    return output.format;
-  }
-  if (output.path.empty() || output.path == "-") return stdout_is_terminal ? "text" : "svg";
+Picture choose_format(const OutputOptions& output, bool stdout_is_terminal) {
+  if (output.format) return *output.format;
+  if (output.path.empty() || output.path == "-") return stdout_is_terminal ? Picture::text : Picture::svg;
   std::string ext = std::filesystem::path(output.path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".svg" || ext == ".png" || ext == ".pdf") return ext.substr(1);
+  if (ext == ".svg") return Picture::svg;
+  if (ext == ".png") return Picture::png;
+  if (ext == ".pdf") return Picture::pdf;
   fail_usage(fmt::format("cannot tell the format of '{}' from its extension: use .svg, .png or .pdf, or --format", io::clip_text(output.path, 100)));
 }
 
-int run_log_plot(const PlotOptions& plot, const OutputOptions& output, std::istream& in, std::ostream& out,
-                 bool stdout_is_terminal) {
+int log_plot(const LogPlotOptions& options, const io::Streams& streams) {
+  const PlotOptions& plot = options.plot;
+  const OutputOptions& output = options.output;
   check_options(plot, output);
-  const std::string format = choose_format(output, stdout_is_terminal);
+  const Picture format = choose_format(output, options.out_is_terminal);
   const bool to_stdout = output.path.empty() || output.path == "-";
   // open the output first, so an unwritable path fails before a long read; the file appears
   // only at commit()
   std::optional<io::Output> file;
-  if (!to_stdout) file.emplace(output.path);
+  if (!to_stdout) file.emplace(output.path, streams.out);
 
   // the logs; the first one's header decides the default columns
   std::vector<Log> logs;
   const std::vector<std::string> inputs = plot.files.empty() ? std::vector<std::string>{"-"} : plot.files;
   std::vector<std::string> needed;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
-    io::Input input(inputs[i]);
-    io::CsvReader reader(inputs[i] == "-" ? in : input.stream(), input.name());
+    io::Input input(inputs[i], streams.in);
+    io::CsvReader reader(input.stream(), input.name());
     if (i == 0) needed = needed_columns(plot, reader.columns());
-    logs.push_back(read_log(reader, needed, input_size(inputs[i])));
+    logs.push_back(read_log(reader, needed, &streams.in == &std::cin || inputs[i] != "-" ? input_size(inputs[i]) : 0));
     logs.back().label = log_label(plot, i);
   }
   const Figure figure = build_figure(plot, logs);
 
   // the picture, whole, before anything is written
   std::string bytes;
-  if (format == "text") {
+  if (format == Picture::text) {
     TextPage page;
-    if (to_stdout && stdout_is_terminal) page = terminal_page();
+    if (to_stdout && options.out_is_terminal) page = terminal_page();
     bytes = preview(figure, page);
   } else {
-    bytes = render(figure, output.page, format == "svg" ? Format::svg : format == "png" ? Format::png : Format::pdf);
+    bytes = render(figure, output.page, format == Picture::svg ? Format::svg : format == Picture::png ? Format::png : Format::pdf);
   }
+  std::ostream& out = file ? file->stream() : streams.out;
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (file) {
-    file->stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     file->commit();
   } else {
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.flush();
     if (!out) fail_io("cannot write the output");
   }

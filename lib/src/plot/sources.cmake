@@ -12,5 +12,4 @@ target_sources(rig PRIVATE
   src/plot/preview.cpp
   src/plot/log_read.cpp
   src/plot/log_figure.cpp
-  src/plot/log_plot.cpp
-  src/plot/cli.cpp)
+  src/plot/log_plot.cpp)

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
 #include "rig/io/json.hpp"
 
 namespace rig::sim {
@@ -35,7 +35,7 @@ struct Reader {
 } // namespace
 
 AirsatModel load_airsat_model(const std::string& name_or_path) {
-  const io::Document doc = io::load_json(io::find_model(name_or_path).string());
+  const io::Document doc = io::load_json(io::find_data(name_or_path, io::DataKind::model).string());
   io::require_schema(doc, "rig.model/1");
   const Reader r{doc};
   const double inf = HUGE_VAL;

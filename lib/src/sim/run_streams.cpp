@@ -25,13 +25,24 @@ bool same_file(const std::string& path, int fd, Clash clash) {
   return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
 
+// two names of one file (or the same name)
+bool same_path(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  if (a == b) return true;
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 } // namespace
 
-void check_run_streams(const std::string& reference, const std::string& gains, const std::string& summary) {
+void check_run_streams(const std::string& reference, const std::string& gains, const std::string& summary,
+                       const std::string& output) {
+  const bool log_on_stdout = output.empty() || output == "-";
   // the summary after the log would be appended to the CSV (or, for the file itself, replace it)
-  if (summary == "-")
+  if (!log_on_stdout && !summary.empty() && summary != "-" && same_path(summary, output))
+    fail_usage(fmt::format("--summary {}: that is the log's file (-o); give the summary a file of its own", rig::io::clip_text(summary, 100)));
+  if (log_on_stdout && summary == "-")
     fail_usage("--summary -: standard output already carries the log; give the summary a file name (--summary run.json)");
-  if (!summary.empty() && same_file(summary, STDOUT_FILENO, Clash::not_char_device))
+  if (log_on_stdout && !summary.empty() && same_file(summary, STDOUT_FILENO, Clash::not_char_device))
     fail_usage(fmt::format("--summary {}: that is the file standard output writes the log to; give the summary a file of its own", rig::io::clip_text(summary, 100)));
   // one reader of standard input
   const bool ref_on_stdin = reference.empty() || reference == "-" || same_file(reference, STDIN_FILENO, Clash::not_regular_file);

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "rig/io/data.hpp"
 #include "rig/io/flag_checks.hpp"
 #include "rig/io/json.hpp"
 
@@ -206,23 +207,11 @@ std::string current_name(const std::string& name) {
 
 } // namespace
 
-Scenario load_scenario(const std::string& name_or_path_given) {
-  namespace fs = std::filesystem;
-  std::error_code ec; // a name too long for the file system is just not found
-  if (fs::is_regular_file(name_or_path_given, ec)) return parse(io::load_json(name_or_path_given));
-  const std::string name_or_path = current_name(name_or_path_given);
-  // a bare name: share/rig/scenarios/NAME.json ($RIG_SHARE, installed, source tree)
-  if (name_or_path.find('/') == std::string::npos) {
-    std::vector<fs::path> dirs;
-    if (const char* env = std::getenv("RIG_SHARE"); env != nullptr && *env != '\0') dirs.emplace_back(env);
-    dirs.emplace_back(RIG_INSTALL_SHARE_DIR);
-    dirs.emplace_back(RIG_SOURCE_SHARE_DIR);
-    for (const auto& d : dirs)
-      for (const auto& c : {d / "scenarios" / name_or_path, d / "scenarios" / (name_or_path + ".json")})
-        if (fs::is_regular_file(c, ec)) return parse(io::load_json(c.string()));
-  }
-  throw Error(Exit::no_input, fmt::format("cannot find scenario '{}': not a file, nor a scenario in share/rig/scenarios",
-                                          io::clip_text(name_or_path_given, 100)));
+Scenario load_scenario(const std::string& name_or_path) {
+  // a file as given, else share/rig/scenarios/NAME.json (io::find_data)
+  std::error_code ec;
+  const bool file = std::filesystem::is_regular_file(name_or_path, ec);
+  return parse(io::load_json(io::find_data(file ? name_or_path : current_name(name_or_path), io::DataKind::scenario).string()));
 }
 
 } // namespace rig::sim

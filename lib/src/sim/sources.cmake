@@ -11,4 +11,5 @@ target_sources(rig PRIVATE
   src/sim/run_timeline.cpp
   src/sim/scenario.cpp
   src/sim/sensors.cpp
+  src/sim/sim_run_airsat.cpp
   src/sim/valve.cpp)

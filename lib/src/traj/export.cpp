@@ -8,18 +8,10 @@
 #include "rig/io/c_header.hpp"
 #include "rig/io/csv.hpp"
 #include "rig/io/error.hpp"
-#include "rig/io/flag_checks.hpp"
 #include "rig/io/json.hpp"
 #include "rig/traj/export.hpp"
 
 namespace rig::traj {
-
-Format parse_format(std::string_view text) {
-  if (text == "csv") return Format::csv;
-  if (text == "json") return Format::json;
-  if (text == "header") return Format::header;
-  fail_usage(fmt::format("--format '{}' is not known; expected csv, json or header", io::clip_text(text)));
-}
 
 namespace {
 
@@ -56,7 +48,7 @@ void write_csv(std::span<const Sample> samples, std::ostream& out, const ExportI
 void write_json(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info) {
   io::Json doc = io::Json::object();
   doc["schema"] = "rig.trajectory/1";
-  doc["provenance"] = info.provenance.substr(info.provenance.rfind("# ", 0) == 0 ? 2 : 0);
+  doc["provenance"] = info.provenance.text();
   doc["shape"] = info.shape;
   doc["period_s"] = info.period_s;
   doc["samples"] = samples.size();
@@ -65,7 +57,7 @@ void write_json(std::span<const Sample> samples, std::ostream& out, const Export
   const ProfileLimits& l = info.limits;
   doc["limits"] = {{"v_max", l.v_max}, {"a_max", l.a_max}, {"v_start", l.v_start}, {"v_end", l.v_end}};
   if (l.j_max > 0) doc["limits"]["j_max"] = l.j_max;
-  doc["heading"] = info.heading;
+  doc["heading"] = heading_text(info.heading);
   doc["columns"] = io::Json(std::vector<std::string>(sample_columns.begin(), sample_columns.end()));
   // one array per column, keyed by its name
   io::Json data = io::Json::object();
@@ -82,8 +74,8 @@ void write_json(std::span<const Sample> samples, std::ostream& out, const Export
 }
 
 void write_c_header(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info) {
-  io::CHeader h(info.name.empty() ? "traj" : info.name, "trajectory", io::parse_c_scalar(info.scalar), info.precision, "--name");
-  h.comment(info.provenance.substr(info.provenance.rfind("# ", 0) == 0 ? 2 : 0));
+  io::CHeader h(info.name.empty() ? "traj" : info.name, "trajectory", info.scalar, info.precision, "--name");
+  h.comment(info.provenance.text());
   h.comment(fmt::format("reference trajectory: shape {}, length {} m, motion {} s; columns in SI, world frame", info.shape,
                         info.length_m, info.motion_time_s));
   const std::string size = h.count("SAMPLES", static_cast<long long>(samples.size()));

@@ -1,4 +1,4 @@
-// gen-trajectory's job: the subcommand and flags become a plan of moves, which is sampled,
+// gen-trajectory's job: the shape and its options become a plan of moves, which is sampled,
 // optionally filtered, and written as CSV, JSON or a C header.
 #include <array>
 #include <cmath>
@@ -9,6 +9,7 @@
 
 #include "rig/io/c_header.hpp"
 #include "rig/io/error.hpp"
+#include "rig/io/files.hpp"
 #include "rig/io/flag_checks.hpp"
 #include "rig/traj/butterworth.hpp"
 #include "rig/traj/export.hpp"
@@ -31,62 +32,57 @@ Move path_move(PathPtr path, const ProfileLimits& limits) {
   return m;
 }
 
-std::vector<Waypoint> waypoints(const GenerateOptions& o, std::istream& in, const std::string& in_name,
+std::vector<Waypoint> waypoints(const GenTrajectoryOptions& o, std::istream& in, const std::string& in_name,
                                 std::vector<std::string>* comments) {
   if (o.points.empty()) return read_waypoints(in, in_name, comments);
-  // --points takes every word up to the next flag, so a file after the points lands among them
-  // (--points 0,0 1,1 w.csv): a last word without a comma is that file, not a point
-  const std::string& last = o.points.back();
-  const std::string file = last.find(',') == std::string::npos ? last : o.input == "-" ? std::string() : o.input;
-  if (!file.empty())
+  if (o.input != "-")
     fail_usage(fmt::format("--points and the waypoint file '{}' both give the waypoints; expected one of them",
-                           io::clip_text(file)));
+                           io::clip_text(o.input)));
   std::vector<Waypoint> pts;
-  for (std::size_t i = 0; i < o.points.size(); ++i)
-    pts.push_back({parse_point(o.points[i], "--points"), Where{fmt::format("--points (point {})", i + 1)}});
+  for (std::size_t i = 0; i < o.points.size(); ++i) pts.push_back({o.points[i], Where{fmt::format("--points (point {})", i + 1)}});
   if (pts.size() < 2) fail_usage(fmt::format("--points needs at least two points; got {}", pts.size()));
   return pts;
 }
 
 } // namespace
 
-Vec2 parse_point(const std::string& text, const std::string& flag) {
-  std::array<double, 2> v{};
-  const std::string why = io::point_problem(text, v);
-  if (!why.empty())
-    fail_usage(fmt::format("{} '{}' is not a point ({}); expected X,Y with two finite numbers in m (e.g. 1.5,-2)", flag,
-                           io::clip_text(text), why));
-  return {v[0], v[1]};
+std::string_view shape_name(Shape shape) {
+  switch (shape) {
+    case Shape::line: return "line";
+    case Shape::arc: return "arc";
+    case Shape::polyline: return "polyline";
+    case Shape::sine: return "sine";
+    case Shape::parabola: return "parabola";
+    case Shape::rotate: return "rotate";
+    case Shape::hold: return "hold";
+  }
+  return "line";
 }
 
-Plan make_plan(const GenerateOptions& o, std::istream& in, const std::string& in_name) {
+Plan make_plan(const GenTrajectoryOptions& o, std::istream& in, const std::string& in_name) {
   Plan plan;
   plan.period_s = o.period_s;
   plan.duration_s = o.duration_s;
   if (!(o.period_s > 0) || !std::isfinite(o.period_s))
     fail_usage(fmt::format("--dt {} is not positive; expected the sample period in s > 0", o.period_s));
-  plan.heading = parse_heading(o.heading);
+  plan.heading = o.heading;
   constexpr double unlimited = std::numeric_limits<double>::infinity();
-  if (o.omega_max != unlimited) check_rate_limit(o.omega_max, "--omega-max");
-  if (o.alpha_max != unlimited) check_rate_limit(o.alpha_max, "--alpha-max");
-  plan.heading.omega_max = o.omega_max;
-  plan.heading.alpha_max = o.alpha_max;
-  const std::string& shape = o.shape;
-  if (shape == "line") {
-    plan.moves.push_back(path_move(make_line(parse_point(o.from, "--from"), parse_point(o.to, "--to")), o.limits));
-  } else if (shape == "arc") {
+  if (o.heading.omega_max != unlimited) check_rate_limit(o.heading.omega_max, "--omega-max");
+  if (o.heading.alpha_max != unlimited) check_rate_limit(o.heading.alpha_max, "--alpha-max");
+  const Shape shape = o.shape;
+  if (shape == Shape::line) {
+    plan.moves.push_back(path_move(make_line(o.from, o.to), o.limits));
+  } else if (shape == Shape::arc) {
     if (!o.through.empty()) {
       if (o.through.size() != 3) fail_usage(fmt::format("--through takes three points X,Y X,Y X,Y; got {}", o.through.size()));
-      if (!o.center.empty()) fail_usage("--through and --center both describe the arc; expected one of them");
-      plan.moves.push_back(path_move(make_arc_through(parse_point(o.through[0], "--through"), parse_point(o.through[1], "--through"),
-                                                      parse_point(o.through[2], "--through")),
-                                     o.limits));
-    } else if (!o.center.empty()) {
-      plan.moves.push_back(path_move(make_arc(parse_point(o.center, "--center"), o.radius_m, o.start_rad, o.sweep_rad), o.limits));
+      if (o.center) fail_usage("--through and --center both describe the arc; expected one of them");
+      plan.moves.push_back(path_move(make_arc_through(o.through[0], o.through[1], o.through[2]), o.limits));
+    } else if (o.center) {
+      plan.moves.push_back(path_move(make_arc(*o.center, o.radius_m, o.start_rad, o.sweep_rad), o.limits));
     } else {
       fail_usage("arc needs --through X,Y X,Y X,Y, or --center X,Y --radius R --start RAD --sweep RAD");
     }
-  } else if (shape == "polyline") {
+  } else if (shape == Shape::polyline) {
     // one move for a blended path; with sharp corners one rest-to-rest move per leg
     const auto legs = make_polyline(waypoints(o, in, in_name, &plan.comments), o.blend_radius_m);
     for (std::size_t i = 0; i < legs.size(); ++i) {
@@ -95,46 +91,44 @@ Plan make_plan(const GenerateOptions& o, std::istream& in, const std::string& in
       if (i + 1 < legs.size()) l.v_end = 0;
       plan.moves.push_back(path_move(legs[i], l));
     }
-  } else if (shape == "sine") {
+  } else if (shape == Shape::sine) {
     plan.moves.push_back(path_move(make_arc_length_path(make_sine_curve(o.a1, o.a2.value_or(0.5), o.omega, o.t_end)), o.limits));
-  } else if (shape == "parabola") {
+  } else if (shape == Shape::parabola) {
     plan.moves.push_back(path_move(make_arc_length_path(make_parabola_curve(o.a1, o.a2.value_or(0.03), o.t_end)), o.limits));
-  } else if (shape == "rotate") {
+  } else if (shape == Shape::rotate) {
     // a turn in place with its own trapezoid (thesis 7.2.1: 30 degrees, alpha 0.015, omega 0.075)
     if (!(o.angle_rad != 0) || !std::isfinite(o.angle_rad)) fail_usage(fmt::format("--angle {} is not a nonzero angle in rad", o.angle_rad));
     if (o.limits.j_max > 0)
       fail_usage("rotate: --jmax limits the jerk along a path; a turn in place is shaped by --omega-max and --alpha-max");
-    if (std::isinf(o.omega_max) || std::isinf(o.alpha_max))
+    if (std::isinf(o.heading.omega_max) || std::isinf(o.heading.alpha_max))
       fail_usage("rotate needs --omega-max and --alpha-max (e.g. --omega-max 0.075 --alpha-max 0.015)");
     Move m;
-    m.profile = plan_trapezoid(std::fabs(o.angle_rad), ProfileLimits{.v_max = o.omega_max, .a_max = o.alpha_max});
-    m.position = parse_point(o.at, "--at");
+    m.profile = plan_trapezoid(std::fabs(o.angle_rad), ProfileLimits{.v_max = o.heading.omega_max, .a_max = o.heading.alpha_max});
+    m.position = o.at;
     m.theta_start_rad = o.theta0_rad;
     m.direction = o.angle_rad > 0 ? 1.0 : -1.0;
     plan.moves.push_back(m);
-  } else if (shape == "hold") {
+  } else if (shape == Shape::hold) {
     if (!(o.duration_s > 0)) fail_usage("hold needs --duration T > 0 in s");
-    plan.start_position = parse_point(o.at, "--at");
-  } else {
-    fail_usage(fmt::format("'{}' is not a shape; expected line, arc, polyline, sine, parabola, rotate or hold", shape));
+    plan.start_position = o.at;
   }
   if (!std::isfinite(o.theta0_rad)) fail_usage(fmt::format("--theta {} is not a finite angle in rad", o.theta0_rad));
   plan.start_theta_rad = o.theta0_rad;
   return plan;
 }
 
-int generate(const GenerateOptions& o, std::istream& in, const std::string& in_name, std::ostream& out, const std::string& provenance) {
-  const Format format = parse_format(o.format);
-  (void)io::parse_c_scalar(o.scalar);
+int generate(const GenTrajectoryOptions& o, std::istream& in, const std::string& in_name, std::ostream& out,
+             const io::Provenance& provenance) {
+  const Format format = o.format;
   if (!(o.filter_hz >= 0) || !std::isfinite(o.filter_hz))
     fail_usage(fmt::format("--filter-hz {} is not a cutoff frequency >= 0 in Hz", o.filter_hz));
   // the header's name and type are checked before anything is sampled
-  if (format == Format::header) (void)io::CHeader(o.name.empty() ? "traj" : o.name, "trajectory", io::parse_c_scalar(o.scalar), o.precision, "--name");
+  if (format == Format::header) (void)io::CHeader(o.name.empty() ? "traj" : o.name, "trajectory", o.scalar, o.precision, "--name");
   const Plan plan = make_plan(o, in, in_name);
   Sampler sampler(plan);
   ExportInfo info{.comments = plan.comments,
                   .provenance = provenance,
-                  .shape = o.shape,
+                  .shape = std::string(shape_name(o.shape)),
                   .period_s = plan.period_s,
                   .length_m = 0,
                   .motion_time_s = sampler.motion_time_s(),
@@ -158,6 +152,15 @@ int generate(const GenerateOptions& o, std::istream& in, const std::string& in_n
   if (format == Format::csv) write_csv(samples, out, info);
   else if (format == Format::json) write_json(samples, out, info);
   else write_c_header(samples, out, info);
+  return 0;
+}
+
+int gen_trajectory(const GenTrajectoryOptions& o, const io::Streams& streams) {
+  // waypoints come on the input only for a polyline without points
+  io::Input in(o.shape == Shape::polyline && o.points.empty() ? o.input : std::string("-"), streams.in);
+  io::Output out(o.output, streams.out);
+  generate(o, in.stream(), in.name(), out.stream(), streams.provenance);
+  out.commit();
   return 0;
 }
 

@@ -5,28 +5,12 @@
 
 #include <fmt/format.h>
 
-#include "rig/io/error.hpp"
-#include "rig/io/flag_checks.hpp"
 #include "rig/traj/heading.hpp"
 
 namespace rig::traj {
 
-HeadingSpec parse_heading(std::string_view text) {
-  HeadingSpec h;
-  if (text == "tangent") return h;
-  constexpr std::string_view prefix = "fixed:";
-  std::string why = "expected 'tangent' or 'fixed:RAD' (e.g. fixed:0.5)";
-  if (text.substr(0, prefix.size()) == prefix) {
-    double v = 0;
-    const std::string bad = io::parse_finite(text.substr(prefix.size()), v);
-    if (bad.empty()) {
-      h.mode = HeadingSpec::Mode::fixed;
-      h.fixed_rad = v;
-      return h;
-    }
-    why = bad + "; expected fixed:RAD with a finite angle in rad (e.g. fixed:0.5)";
-  }
-  fail_usage(fmt::format("--heading '{}' is not understood: {}", io::clip_text(text), why));
+std::string heading_text(const HeadingSpec& heading) {
+  return heading.mode == HeadingSpec::Mode::tangent ? std::string("tangent") : fmt::format("fixed:{}", heading.fixed_rad);
 }
 
 double unwrap_near(double angle_rad, double near_rad) {

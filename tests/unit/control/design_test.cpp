@@ -8,12 +8,12 @@
 #include "fixture.hpp"
 #include "rig/control/design.hpp"
 #include "rig/control/lqr.hpp"
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
 
 using namespace rig::control;
 
 namespace {
-Design thesis() { return read_design(rig::io::load_json(rig::io::find_model("airsat-lqi").string())); }
+Design thesis() { return read_design(rig::io::load_json(rig::io::find_data("airsat-lqi", rig::io::DataKind::design).string())); }
 } // namespace
 
 TEST_CASE("the thesis's LQI design matches Octave's lqr to 1e-9 relative") {
@@ -107,7 +107,7 @@ TEST_CASE("the default design of --plant airsat is the thesis design") {
 }
 
 TEST_CASE("the non-rigid joint: a stable discrete LQI from its shipped design") {
-  const Design d = read_design(rig::io::load_json(rig::io::find_model("joint-lqi").string()));
+  const Design d = read_design(rig::io::load_json(rig::io::find_data("joint-lqi", rig::io::DataKind::design).string()));
   const Gains g = design_gains(d);
   REQUIRE(d.dt_s.has_value());
   for (Eigen::Index i = 0; i < g.solution.poles.size(); ++i) CHECK(std::abs(g.solution.poles(i)) < 1.0);

@@ -7,7 +7,7 @@
 #include <doctest/doctest.h>
 
 #include "rig/control/design.hpp"
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
 #include "rig/io/error.hpp"
 
 using namespace rig::control;
@@ -20,7 +20,7 @@ HeaderOptions header(std::string name = "", std::string scalar = "float") {
   o.scalar = std::move(scalar);
   return o;
 }
-Gains thesis_gains() { return design_gains(read_design(rig::io::load_json(rig::io::find_model("airsat-lqi").string()))); }
+Gains thesis_gains() { return design_gains(read_design(rig::io::load_json(rig::io::find_data("airsat-lqi", rig::io::DataKind::design).string()))); }
 
 // the numbers of one C array initializer "NAME[..][..] = { { a, b }, ... };" in order
 std::vector<std::string> literals_of(const std::string& header, const std::string& name) {

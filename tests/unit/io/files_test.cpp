@@ -152,3 +152,49 @@ TEST_CASE("input: a directory or a missing file is refused before reading (exit 
   spit(s.dir / "t.csv", "t\n0\n");
   CHECK(io::Input((s.dir / "t.csv").string()).is_regular_file());
 }
+
+TEST_CASE("output: a file appears only when committed") {
+  const fs::path dir = fs::temp_directory_path() / "rig-files-test-output";
+  fs::create_directories(dir);
+  const fs::path target = dir / "out.txt";
+  fs::remove(target);
+  {
+    io::Output out(target.string());
+    out.stream() << "partial";
+  }
+  CHECK_FALSE(fs::exists(target));
+  CHECK(fs::is_empty(dir));
+  {
+    io::Output out(target.string());
+    out.stream() << "whole";
+    out.commit();
+  }
+  std::ifstream in(target);
+  std::string s;
+  in >> s;
+  CHECK(s == "whole");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("output: an unwritable folder is an I/O error") {
+  try {
+    io::Output out("/nonexistent-folder/x.csv");
+    FAIL("no error");
+  } catch (const rig::Error& e) {
+    CHECK(e.code() == rig::Exit::io);
+  }
+}
+
+TEST_CASE("input and output: \"-\" is the stream the job is given") {
+  std::istringstream in("t\n0\n");
+  io::Input input("-", in);
+  CHECK(&input.stream() == &in);
+  CHECK(input.name() == "<stdin>");
+  CHECK(input.is_regular_file()); // in memory: whole from the start
+  std::ostringstream out;
+  io::Output output("-", out);
+  CHECK(output.is_stdout());
+  output.stream() << "whole";
+  output.commit();
+  CHECK(out.str() == "whole");
+}

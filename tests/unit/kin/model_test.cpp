@@ -4,14 +4,14 @@
 
 #include <doctest/doctest.h>
 
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
 #include "rig/io/json.hpp"
 #include "rig/kin/model.hpp"
 
 using namespace rig::kin;
 
 namespace {
-rig::io::Document shipped() { return rig::io::load_json(rig::io::find_model("wheel-leg").string()); }
+rig::io::Document shipped() { return rig::io::load_json(rig::io::find_data("wheel-leg", rig::io::DataKind::model).string()); }
 
 std::string error_of(const rig::io::Document& doc, rig::Exit expected = rig::Exit::data) {
   try {

@@ -133,14 +133,20 @@ TEST_CASE("several logs overlay with their labels; paths are at equal scale; ref
 }
 
 TEST_CASE("the format comes from --format, the extension, or whether stdout is a terminal") {
-  CHECK(choose_format({"a.PNG", "", {}}, false) == "png");
-  CHECK(choose_format({"a.pdf", "", {}}, true) == "pdf");
-  CHECK(choose_format({"", "", {}}, false) == "svg");
-  CHECK(choose_format({"-", "", {}}, true) == "text");
-  CHECK(choose_format({"x.out", "png", {}}, false) == "png");
-  CHECK(error_of([] { choose_format({"a.jpg", "", {}}, false); }).code() == rig::Exit::usage);
-  CHECK(error_of([] { choose_format({"", "gif", {}}, false); }).code() == rig::Exit::usage);
+  CHECK(choose_format({"a.PNG", {}, {}}, false) == Picture::png);
+  CHECK(choose_format({"a.pdf", {}, {}}, true) == Picture::pdf);
+  CHECK(choose_format({"", {}, {}}, false) == Picture::svg);
+  CHECK(choose_format({"-", {}, {}}, true) == Picture::text);
+  CHECK(choose_format({"x.out", Picture::png, {}}, false) == Picture::png);
+  CHECK(error_of([] { choose_format({"a.jpg", {}, {}}, false); }).code() == rig::Exit::usage);
 }
+
+namespace {
+// log-plot's job on a string input, with no terminal
+int run_log_plot(const PlotOptions& plot, const OutputOptions& output, std::istream& in, std::ostream& out) {
+  return log_plot(LogPlotOptions{.plot = plot, .output = output}, {in, out, out, {"log-plot", {}}});
+}
+} // namespace
 
 TEST_CASE("a failing run leaves no file; an unwritable path is an I/O error") {
   const fs::path dir = temp_dir();
@@ -150,16 +156,16 @@ TEST_CASE("a failing run leaves no file; an unwritable path is an I/O error") {
   OutputOptions output;
   output.path = (dir / "bad.svg").string();
   std::istringstream bad("t,x\n0,1\n1,oops\n");
-  CHECK(error_of([&] { run_log_plot(plot, output, bad, out, false); }).code() == rig::Exit::data);
+  CHECK(error_of([&] { run_log_plot(plot, output, bad, out); }).code() == rig::Exit::data);
   CHECK(fs::is_empty(dir)); // neither the picture nor its temporary file
   output.path = (dir / "no" / "such" / "folder.svg").string();
   std::istringstream good("t,x\n0,1\n1,2\n");
-  CHECK(error_of([&] { run_log_plot(plot, output, good, out, false); }).code() == rig::Exit::io);
+  CHECK(error_of([&] { run_log_plot(plot, output, good, out); }).code() == rig::Exit::io);
   CHECK(out.str().empty());
   // and a good run writes the file whole
   output.path = (dir / "good.svg").string();
   std::istringstream again("t,x\n0,1\n1,2\n");
-  CHECK(run_log_plot(plot, output, again, out, false) == 0);
+  CHECK(run_log_plot(plot, output, again, out) == 0);
   CHECK(fs::file_size(dir / "good.svg") > 1000);
   fs::remove_all(dir);
 }
@@ -170,11 +176,11 @@ TEST_CASE("options that cannot be drawn are usage errors") {
   PlotOptions plot;
   plot.paths = {{"x", "y"}};
   plot.events = "state";
-  CHECK(error_of([&] { run_log_plot(plot, {}, in, out, false); }).code() == rig::Exit::usage);
+  CHECK(error_of([&] { run_log_plot(plot, {}, in, out); }).code() == rig::Exit::usage);
   PlotOptions small;
   OutputOptions tiny;
   tiny.page.width_px = 10;
-  CHECK(error_of([&] { run_log_plot(small, tiny, in, out, false); }).code() == rig::Exit::usage);
+  CHECK(error_of([&] { run_log_plot(small, tiny, in, out); }).code() == rig::Exit::usage);
 }
 
 TEST_CASE("a few columns share one panel; many go to panels by unit, none holding more than eight") {

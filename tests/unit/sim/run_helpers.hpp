@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "rig/control/design.hpp"
-#include "rig/io/cli.hpp"
+#include "rig/io/data.hpp"
 #include "rig/io/csv.hpp"
 #include "rig/sim/airsat_model.hpp"
 #include "rig/sim/airsat_run.hpp"
@@ -32,7 +32,7 @@ struct SimResult {
 //! `integral_scale` replaces the document's (lqi-gains design --integral-scale).
 inline rigfw::LqiGains<double> designed_gains(const std::string& design, std::optional<double> integral_scale = {}) {
   const io::Document doc = design.front() == '{' ? io::parse_json(design, "design.json")
-                                                 : io::load_json(io::find_model(design).string());
+                                                 : io::load_json(io::find_data(design, io::DataKind::design).string());
   control::Design d = control::read_design(doc);
   if (integral_scale) d.integral_scale = *integral_scale;
   const control::Gains g = control::design_gains(d);

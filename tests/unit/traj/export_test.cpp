@@ -23,7 +23,7 @@ std::vector<Sample> samples() {
   return sample_all(p);
 }
 ExportInfo info() {
-  return {.provenance = "# gen-trajectory 0.1.0 line --to 1,0",
+  return {.provenance = {"gen-trajectory", {"line", "--to", "1,0"}},
           .shape = "line",
           .period_s = 0.5,
           .length_m = 1,
@@ -94,8 +94,8 @@ TEST_CASE("header: guard, #defines of count and period, const float arrays, vali
 TEST_CASE("header: the double variant, and a provenance that cannot end its comment early") {
   const auto s = samples();
   ExportInfo i = info();
-  i.scalar = "double";
-  i.provenance = "# gen-trajectory 0.1.0 polyline 'a*/w.csv'\n*/ int x;";
+  i.scalar = rig::io::CScalar::double_type;
+  i.provenance = {"gen-trajectory", {"polyline", "a*/w.csv\n*/ int x;"}};
   std::ostringstream out;
   write_c_header(s, out, i);
   const std::string h = out.str();
@@ -106,9 +106,10 @@ TEST_CASE("header: the double variant, and a provenance that cannot end its comm
   const std::string first = h.substr(0, h.find('\n'));
   CHECK(first.find("*/") == first.size() - 2);
   CHECK(h.find("*/ int x") == std::string::npos);
-  i.scalar = "half";
+  i.name = "not an identifier";
   std::ostringstream bad;
   CHECK_THROWS_AS(write_c_header(s, bad, i), rig::Error);
+  CHECK_THROWS_AS((void)rig::io::parse_c_scalar("half"), rig::Error);
 }
 
 TEST_CASE("c_literal: shortest text that reads back to the same float (f suffix) or double, seeded") {
@@ -141,9 +142,4 @@ TEST_CASE("c_literal: shortest text that reads back to the same float (f suffix)
     const std::string shortest = fmt::format("{}", v);
     REQUIRE(d.size() <= shortest.size() + 2);
   }
-}
-
-TEST_CASE("--format parses csv, json, header only") {
-  CHECK(parse_format("json") == Format::json);
-  CHECK_THROWS_AS((void)parse_format("xml"), rig::Error);
 }

@@ -8,30 +8,12 @@
 
 using namespace rig::traj;
 
-TEST_CASE("--heading parses tangent and fixed:RAD") {
-  CHECK(parse_heading("tangent").mode == HeadingSpec::Mode::tangent);
-  const HeadingSpec f = parse_heading("fixed:-0.25");
-  CHECK(f.mode == HeadingSpec::Mode::fixed);
-  CHECK(f.fixed_rad == -0.25);
-  for (const char* bad : {"fixed:", "fixed:abc", "fixed:nan", "fixed:inf", "fixed:1e400", "fixed: 1", "tangential", ""})
-    CHECK_THROWS_AS((void)parse_heading(bad), rig::Error);
-}
-
-TEST_CASE("--heading's messages: out of range for 1e400, long text clipped") {
-  const auto message = [](const std::string& text) {
-    try {
-      (void)parse_heading(text);
-    } catch (const rig::Error& e) {
-      return e.message();
-    }
-    return std::string();
-  };
-  const std::string huge = message("fixed:1e400");
-  CHECK(huge.rfind("--heading 'fixed:1e400' is not understood: '1e400' is out of the range of a double", 0) == 0);
-  const std::string clipped = message("fixed:" + std::string(3000, '1') + "x");
-  CHECK(clipped.size() < 300);
-  CHECK(clipped.find("characters)") != std::string::npos);
-  CHECK(message(std::string(3000, 'q')).size() < 200);
+TEST_CASE("heading_text says the policy as --heading does") {
+  CHECK(heading_text(HeadingSpec{}) == "tangent");
+  HeadingSpec f;
+  f.mode = HeadingSpec::Mode::fixed;
+  f.fixed_rad = -0.25;
+  CHECK(heading_text(f) == "fixed:-0.25");
 }
 
 TEST_CASE("unwrap_near keeps an angle within pi of its neighbour") {

@@ -13,7 +13,7 @@ using namespace rig::traj;
 
 namespace {
 
-std::vector<Sample> run(GenerateOptions o) {
+std::vector<Sample> run(GenTrajectoryOptions o) {
   std::istringstream none;
   return sample_all(make_plan(o, none, "<stdin>"));
 }
@@ -50,8 +50,8 @@ double sine_length(double x0, double x1) {
 } // namespace
 
 TEST_CASE("thesis sine: a1 0.1, a2 0.5, omega 0.1, t-end 25, vmax 0.06, amax 0.002, dt 0.1, duration 100") {
-  GenerateOptions o;
-  o.shape = "sine";
+  GenTrajectoryOptions o;
+  o.shape = Shape::sine;
   o.a1 = 0.1, o.a2 = 0.5, o.omega = 0.1, o.t_end = 25;
   o.limits.v_max = 0.06, o.limits.a_max = 0.002;
   o.period_s = 0.1, o.duration_s = 100;
@@ -100,9 +100,9 @@ TEST_CASE("thesis sine: a1 0.1, a2 0.5, omega 0.1, t-end 25, vmax 0.06, amax 0.0
 }
 
 TEST_CASE("line: points on the segment, trapezoid, triangle, exact end") {
-  GenerateOptions o;
-  o.shape = "line";
-  o.from = "1,1", o.to = "3,2";
+  GenTrajectoryOptions o;
+  o.shape = Shape::line;
+  o.from = {1, 1}, o.to = {3, 2};
   o.limits.v_max = 0.5, o.limits.a_max = 0.2, o.period_s = 0.05;
   const double L = std::sqrt(5.0);
   const Trapezoid trap{L, 0.5, 0.2};
@@ -118,7 +118,7 @@ TEST_CASE("line: points on the segment, trapezoid, triangle, exact end") {
   CHECK(samples.back().t >= trap.total());
   CHECK(samples.back().t < trap.total() + 0.05);
   // a short line never reaches vmax: a triangle of peak sqrt(a L)
-  o.to = "1.5,1";
+  o.to = {1.5, 1};
   const auto tri = run(o);
   double peak = 0;
   for (const Sample& s : tri) peak = std::max(peak, speed(s));
@@ -127,9 +127,9 @@ TEST_CASE("line: points on the segment, trapezoid, triangle, exact end") {
 }
 
 TEST_CASE("arc through three points and by center: on the circle, trapezoid, exact end") {
-  GenerateOptions o;
-  o.shape = "arc";
-  o.through = {"0,0", "1,1", "2,0"};
+  GenTrajectoryOptions o;
+  o.shape = Shape::arc;
+  o.through = {{0, 0}, {1, 1}, {2, 0}};
   o.limits.v_max = 0.3, o.limits.a_max = 0.1, o.period_s = 0.1;
   const Trapezoid trap{M_PI, 0.3, 0.1};
   const auto samples = run(o);
@@ -143,9 +143,9 @@ TEST_CASE("arc through three points and by center: on the circle, trapezoid, exa
   CHECK(std::fabs(samples.back().x - 2) < 1e-15);
   CHECK(std::fabs(samples.back().y) < 1e-15);
   CHECK(samples.back().theta == doctest::Approx(-M_PI / 2));
-  GenerateOptions c = o;
+  GenTrajectoryOptions c = o;
   c.through.clear();
-  c.center = "0,0", c.radius_m = 2, c.start_rad = 0, c.sweep_rad = M_PI / 2;
+  c.center = Vec2(0, 0), c.radius_m = 2, c.start_rad = 0, c.sweep_rad = M_PI / 2;
   const auto quarter = run(c);
   CHECK(quarter.back().s == doctest::Approx(M_PI).epsilon(1e-15));
   CHECK(std::fabs(quarter.back().x) < 1e-15);
@@ -153,9 +153,9 @@ TEST_CASE("arc through three points and by center: on the circle, trapezoid, exa
 }
 
 TEST_CASE("polyline with blended corners: one motion, tangent-continuous, exact end") {
-  GenerateOptions o;
-  o.shape = "polyline";
-  o.points = {"0,0", "1,0", "1,1", "0,1"};
+  GenTrajectoryOptions o;
+  o.shape = Shape::polyline;
+  o.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   o.blend_radius_m = 0.25;
   o.limits.v_max = 0.2, o.limits.a_max = 0.1, o.period_s = 0.02;
   const double L = 3 - 4 * 0.25 + 2 * (0.25 * M_PI / 2);
@@ -180,8 +180,8 @@ TEST_CASE("polyline with blended corners: one motion, tangent-continuous, exact 
 }
 
 TEST_CASE("thesis parabola: on y = (a2/a1)^2 x^2, trapezoid, exact end") {
-  GenerateOptions o;
-  o.shape = "parabola";
+  GenTrajectoryOptions o;
+  o.shape = Shape::parabola;
   o.a1 = 0.1, o.a2 = 0.03, o.t_end = 25;
   o.limits.v_max = 0.06, o.limits.a_max = 0.002, o.period_s = 0.1;
   const double L = rig::test::column_value(rig::test::fixture("arc_length.csv"), "parabola_m", 0);
@@ -197,10 +197,10 @@ TEST_CASE("thesis parabola: on y = (a2/a1)^2 x^2, trapezoid, exact end") {
 }
 
 TEST_CASE("thesis rotation (7.2.1): 30 degrees, alpha 0.015 rad/s^2, omega 0.075 rad/s") {
-  GenerateOptions o;
-  o.shape = "rotate";
-  o.angle_rad = M_PI / 6, o.omega_max = 0.075, o.alpha_max = 0.015, o.period_s = 0.1;
-  o.at = "0.5,-0.25";
+  GenTrajectoryOptions o;
+  o.shape = Shape::rotate;
+  o.angle_rad = M_PI / 6, o.heading.omega_max = 0.075, o.heading.alpha_max = 0.015, o.period_s = 0.1;
+  o.at = {0.5, -0.25};
   const auto samples = run(o);
   // ramps of 5 s (eq. 7.2.2) covering 0.1875 rad each, then a cruise at 0.075
   const Trapezoid trap{M_PI / 6, 0.075, 0.015};
@@ -215,8 +215,8 @@ TEST_CASE("thesis rotation (7.2.1): 30 degrees, alpha 0.015 rad/s^2, omega 0.075
 }
 
 TEST_CASE("jerk limit with --jmax: jerk, acceleration and speed within limits, exact end") {
-  GenerateOptions o;
-  o.shape = "sine";
+  GenTrajectoryOptions o;
+  o.shape = Shape::sine;
   o.limits = {.v_max = 0.06, .a_max = 0.002, .j_max = 0.0005};
   o.period_s = 0.05;
   const auto samples = run(o);

@@ -4,22 +4,31 @@
 #include <optional>
 #include <string>
 
+#include "rig/io/c_header.hpp"
+#include "rig/io/streams.hpp"
+
 namespace rig::control {
+
+//! What lqi-gains design writes.
+enum class GainsFormat {
+  json,   //!< a rig.gains/1 document
+  header, //!< a C header for the boards
+};
 
 //! lqi-gains design [DOCUMENT] [--plant P] [--dt S] [--integral-scale K] [--format json|header]
 //! [--prefix ID] [--scalar float|double]
 struct DesignOptions {
-  std::string document;                 //!< a rig.design/1 path or name in share/rig; empty: --plant's default
+  std::string document;                 //!< a rig.design/1 path or name in share/rig, "-" for the input; empty: --plant's default
   std::string plant;                    //!< replaces the document's plant; alone: its default design
   std::optional<double> dt_s;           //!< overrides the document's dt (0 = continuous)
   std::optional<double> integral_scale; //!< overrides the document's integral_scale
-  std::string format = "json";          //!< "json" (rig.gains/1) or "header" (C)
-  std::string prefix;                   //!< C identifier prefix for --format header (default: PLANT)
-  std::string scalar = "float";         //!< the header's type: float or double
+  GainsFormat format = GainsFormat::json;
+  std::string prefix;                   //!< C identifier prefix for the header (default: PLANT)
+  io::CScalar scalar = io::CScalar::float_type; //!< the header's type
   std::string output = "-";
   int precision = 0;                    //!< significant digits; 0 = shortest round trip
 };
-int run_design(const DesignOptions& o, const std::string& provenance);
+int lqi_gains_design(const DesignOptions& o, const io::Streams& streams);
 
 //! lqi-gains care|dare [FILE]: a rig.riccati/1 problem (A, B, Q, R, optional N) in, the solution out.
 struct RiccatiOptions {
@@ -27,8 +36,8 @@ struct RiccatiOptions {
   std::string output = "-";
   int precision = 0;
 };
-int run_care(const RiccatiOptions& o, const std::string& provenance);
-int run_dare(const RiccatiOptions& o, const std::string& provenance);
+int lqi_gains_care(const RiccatiOptions& o, const io::Streams& streams);
+int lqi_gains_dare(const RiccatiOptions& o, const io::Streams& streams);
 
 //! lqi-gains c2d [FILE] [--dt S]: a rig.lti/1 model (A, B, dt) in, its ZOH discretization out.
 struct C2dOptions {
@@ -37,6 +46,6 @@ struct C2dOptions {
   std::optional<double> dt_s;
   int precision = 0;
 };
-int run_c2d(const C2dOptions& o, const std::string& provenance);
+int lqi_gains_c2d(const C2dOptions& o, const io::Streams& streams);
 
 } // namespace rig::control

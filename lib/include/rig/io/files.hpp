@@ -14,10 +14,13 @@ namespace rig::io {
 class Input {
  public:
   explicit Input(const std::string& path);
+  //! The same, with `standard_input` for "-": std::cin (checked as the process's stdin), or a
+  //! stream in memory (whole from the start, as a regular file).
+  Input(const std::string& path, std::istream& standard_input);
   std::istream& stream() { return *in_; }
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] bool is_stdin() const { return file_ == nullptr; }
-  //! True when the input is a regular file (also on stdin, as `< file`): it is whole from the
+  //! True when the input is a regular file (also on stdin, as `< file`, or a stream in memory): it is whole from the
   //! start, so a program can hold its output until the last row has passed its checks.
   [[nodiscard]] bool is_regular_file() const { return regular_; }
 
@@ -41,6 +44,8 @@ class Input {
 class Output {
  public:
   explicit Output(const std::string& path);
+  //! The same, with `standard_output` for "-" (std::cout, or a stream of a test).
+  Output(const std::string& path, std::ostream& standard_output);
   ~Output();
   Output(const Output&) = delete;
   Output& operator=(const Output&) = delete;

@@ -33,7 +33,7 @@ struct Model {
 
 //! Reads and checks a model document; a missing or bad field is a data error naming it.
 Model parse_model(const io::Document& doc);
-//! Finds a model by name or path (io::find_model) and reads it.
+//! Finds a model by name or path (io::find_data) and reads it.
 Model load_model(const std::string& name_or_path);
 
 } // namespace rig::kin

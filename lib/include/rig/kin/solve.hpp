@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "rig/io/streams.hpp"
+
 namespace rig::kin {
 
 //! How wheel speeds appear in the CSV: rim speed in m/s, or wheel and motor shaft speed in rad/s.
@@ -27,10 +29,21 @@ struct SolveOptions {
   bool hold_whole_output = false;
 };
 
+//! kin-solve's options: the job and its table's files ("-": the streams).
+struct KinSolveOptions {
+  SolveOptions solve;        //!< the job; hold_whole_output is decided from the files
+  std::string input = "-";   //!< input CSV table
+  std::string output = "-";  //!< output CSV table, replaced only when the run succeeds
+};
+
+//! The whole program: opens the table and its output, then solve(). A regular input file is
+//! whole from the start, so a streamed output is held until its last row has passed.
+int kin_solve(const KinSolveOptions& options, const io::Streams& streams);
+
 //! Runs one job over a table; diagnostics of bad input are thrown as rig::Error with the place.
 //! Returns the exit status (0).
 int solve(const SolveOptions& options, std::istream& in, const std::string& in_name, std::ostream& out,
-          std::ostream& diagnostics, std::string_view provenance);
+          std::ostream& diagnostics, const io::Provenance& provenance);
 
 //! Column names of leg l, as in DESIGN.md ("leg2_steer").
 std::string leg_column(int leg, std::string_view what);

@@ -1,13 +1,15 @@
 #pragma once
-// log-plot: figures of CSV logs (issue 6). Options as the command line gives them, the figure
+// log-plot: figures of CSV logs. Options as the command line gives them, the figure
 // they describe, and the whole run from files to the output.
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "rig/io/csv.hpp"
+#include "rig/io/streams.hpp"
 #include "rig/plot/figure.hpp"
 #include "rig/plot/render.hpp"
 
@@ -30,11 +32,21 @@ struct PlotOptions {
   std::string title;
 };
 
+//! What log-plot writes: a picture file's format, or the preview in text for a terminal.
+enum class Picture { svg, png, pdf, text };
+
 //! Where the picture goes and how big it is.
 struct OutputOptions {
-  std::string path;   //!< -o; empty or "-": stdout
-  std::string format; //!< svg, png, pdf, text; empty: by the extension of path
+  std::string path;               //!< -o; empty or "-": stdout
+  std::optional<Picture> format;  //!< none: by the extension of path
   Page page;
+};
+
+//! log-plot's options: what to plot, where, and whether standard output is a terminal.
+struct LogPlotOptions {
+  PlotOptions plot;
+  OutputOptions output;
+  bool out_is_terminal = false; //!< the streams' output is a terminal: a preview sized to it by default
 };
 
 //! A log read for plotting: its label and the columns the figure needs.
@@ -68,12 +80,11 @@ std::vector<std::vector<std::string>> default_panels(const std::vector<std::stri
 Figure build_figure(const PlotOptions& options, const std::vector<Log>& logs);
 
 //! The output format for the options: --format, else the extension of -o, else SVG on a pipe
-//! and the terminal preview on a terminal. Unknown names are a usage error.
-std::string choose_format(const OutputOptions& output, bool stdout_is_terminal);
+//! and the terminal preview on a terminal. An extension of no known format is a usage error.
+Picture choose_format(const OutputOptions& output, bool stdout_is_terminal);
 
-//! The whole program: reads the logs (stdin when there are none), builds the figure and writes
-//! it; a file appears only when all went well.
-int run_log_plot(const PlotOptions& plot, const OutputOptions& output, std::istream& in, std::ostream& out,
-                 bool stdout_is_terminal);
+//! The whole program: reads the logs (the streams' input when there are none), builds the
+//! figure and writes it; a file appears only when all went well.
+int log_plot(const LogPlotOptions& options, const io::Streams& streams);
 
 } // namespace rig::plot

@@ -40,7 +40,7 @@ struct AirsatModel {
   [[nodiscard]] double wheel_inertia_kgm2() const { return disk_inertia_kgm2 + rotor_inertia_kgm2; }
 };
 
-//! Loads a model by name or path (rig::io::find_model); every value is checked for range.
+//! Loads a model by name or path (rig::io::find_data); every value is checked for range.
 AirsatModel load_airsat_model(const std::string& name_or_path);
 
 } // namespace rig::sim

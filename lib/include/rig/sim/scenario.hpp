@@ -42,7 +42,7 @@ struct Scenario {
   std::vector<ScenarioEvent> events;
 };
 
-//! Reads a scenario file (rig::io::find_model looks in share/rig/scenarios/ too); unknown keys,
+//! Reads a scenario file (rig::io::find_data looks in share/rig/scenarios); unknown keys,
 //! bad values and unknown names are data errors naming their JSON path. A former name of a
 //! shipped scenario (rotation-ideal-driver, now chapter4-model) reads the current one.
 Scenario load_scenario(const std::string& name_or_path);

@@ -6,6 +6,9 @@
 #include <vector>
 #include <string_view>
 
+#include "rig/io/c_header.hpp"
+#include "rig/io/streams.hpp"
+#include "rig/traj/heading.hpp"
 #include "rig/traj/profile.hpp"
 #include "rig/traj/sampler.hpp"
 
@@ -13,22 +16,20 @@ namespace rig::traj {
 
 enum class Format { csv, json, header };
 
-//! Parses csv|json|header (a usage error naming --format otherwise).
-Format parse_format(std::string_view text);
 
 //! What the outputs say about a trajectory besides its samples.
 struct ExportInfo {
   std::vector<std::string> comments; //!< comment lines received (a waypoint table's), carried through
-  std::string provenance;  //!< "# gen-trajectory 0.1.0 ..." line
+  io::Provenance provenance; //!< the program and its arguments
   std::string shape;       //!< subcommand
   double period_s = 0;
   double length_m = 0;     //!< arc length of the path(s)
   double motion_time_s = 0;
   int precision = 0;       //!< significant digits, 0 = shortest round trip
   std::string name = "traj"; //!< C identifier prefix for the header (empty: traj)
-  std::string scalar = "float"; //!< the header's type: float or double
+  io::CScalar scalar = io::CScalar::float_type; //!< the header's type
   ProfileLimits limits;      //!< the timing limits the trajectory was made with
-  std::string heading = "tangent";
+  HeadingSpec heading;       //!< the heading policy (its text in the JSON document)
 };
 
 //! CSV with the columns of sample_columns, streamed from the sampler.

@@ -1,28 +1,39 @@
 #pragma once
-// gen-trajectory as a library call: options of the command line -> plan -> samples -> output.
+// gen-trajectory as a library call: typed options -> plan -> samples -> output.
 #include <iosfwd>
-#include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "rig/io/c_header.hpp"
+#include "rig/io/streams.hpp"
+#include "rig/traj/export.hpp"
+#include "rig/traj/heading.hpp"
+#include "rig/traj/path.hpp"
 #include "rig/traj/profile.hpp"
 #include "rig/traj/sampler.hpp"
 
 namespace rig::traj {
 
-//! The options of gen-trajectory, as given on its command line (points as "X,Y" text).
-struct GenerateOptions {
-  std::string shape; //!< line arc polyline sine parabola rotate hold
+//! The shapes of gen-trajectory, one per subcommand.
+enum class Shape { line, arc, polyline, sine, parabola, rotate, hold };
+
+//! The subcommand's name of a shape ("line").
+std::string_view shape_name(Shape shape);
+
+//! The options of gen-trajectory (man/man1/gen-trajectory.1), as values.
+struct GenTrajectoryOptions {
+  Shape shape = Shape::line;
 
   // line
-  std::string from = "0,0", to = "1,0";
+  Vec2 from{0, 0}, to{1, 0};
   // arc: three points, or center/radius/start/sweep
-  std::vector<std::string> through;
-  std::string center;
+  std::vector<Vec2> through;
+  std::optional<Vec2> center;
   double radius_m = 0, start_rad = 0, sweep_rad = 0;
   // polyline: points (or a CSV with x,y on `input`), corner blend radius
-  std::vector<std::string> points;
+  std::vector<Vec2> points;
   std::string input = "-";
   double blend_radius_m = 0;
   // sine and parabola (the thesis's eq. 4.2.4 and its parabola)
@@ -30,34 +41,34 @@ struct GenerateOptions {
   std::optional<double> a2; //!< default 0.5 for sine, 0.03 for parabola (the thesis's values)
   // rotate and hold
   double angle_rad = 0;
-  std::string at = "0,0";
+  Vec2 at{0, 0};
   double theta0_rad = 0;
 
   // timing
   ProfileLimits limits{.v_max = 0.06, .a_max = 0.002, .j_max = 0, .v_start = 0, .v_end = 0};
   double period_s = 0.1;
   double duration_s = 0;
-  // heading
-  std::string heading = "tangent";
-  double omega_max = std::numeric_limits<double>::infinity();
-  double alpha_max = std::numeric_limits<double>::infinity();
+  //! tangent or fixed, with its rate limits (unlimited by default)
+  HeadingSpec heading;
   // filtering and output
   double filter_hz = 0;
-  std::string format = "csv";
+  Format format = Format::csv;
   int precision = 0;
   std::string name = "traj"; //!< prefix of the C header's identifiers
-  std::string scalar = "float"; //!< the C header's type: float or double
+  io::CScalar scalar = io::CScalar::float_type; //!< the C header's type
+  std::string output = "-";  //!< the output file; replaced only when the run succeeds
 };
 
-//! Parses "X,Y" (a usage error naming `flag` otherwise).
-Vec2 parse_point(const std::string& text, const std::string& flag);
-
 //! Checks the options and builds the plan (usage errors name the flag; waypoint CSV errors are
-//! data errors at file:line:col). `in` is read only by polyline without --points.
-Plan make_plan(const GenerateOptions& options, std::istream& in, const std::string& in_name);
+//! data errors at file:line:col). `in` is read only by polyline without points.
+Plan make_plan(const GenTrajectoryOptions& options, std::istream& in, const std::string& in_name);
 
-//! The whole job: builds the plan, samples it, filters if asked, writes the chosen format.
-int generate(const GenerateOptions& options, std::istream& in, const std::string& in_name, std::ostream& out,
-             const std::string& provenance);
+//! The job on open streams: builds the plan, samples it, filters if asked, writes the format.
+int generate(const GenTrajectoryOptions& options, std::istream& in, const std::string& in_name, std::ostream& out,
+             const io::Provenance& provenance);
+
+//! The whole program: opens the waypoint input (polyline without points) and the output, then
+//! generate(); the output file appears only when all went well.
+int gen_trajectory(const GenTrajectoryOptions& options, const io::Streams& streams);
 
 } // namespace rig::traj

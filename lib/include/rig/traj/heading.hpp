@@ -1,7 +1,7 @@
 #pragma once
 // Heading along a path: tangent to the motion or fixed, with rate/acceleration limits.
 #include <limits>
-#include <string_view>
+#include <string>
 
 namespace rig::traj {
 
@@ -17,8 +17,8 @@ struct HeadingSpec {
   }
 };
 
-//! Parses "tangent" or "fixed:RAD" (a usage error naming --heading otherwise).
-HeadingSpec parse_heading(std::string_view text);
+//! The heading as gen-trajectory's --heading says it: "tangent" or "fixed:RAD".
+std::string heading_text(const HeadingSpec& heading);
 
 //! The angle b + 2*pi*k nearest to `near` (keeps theta continuous).
 double unwrap_near(double angle_rad, double near_rad);

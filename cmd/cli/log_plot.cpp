@@ -1,13 +1,17 @@
-// log-plot's command line (cli.hpp).
-#include "rig/plot/cli.hpp"
+// log-plot's command line (log_plot.hpp).
+#include "rig/cli/log_plot.hpp"
 
 #include <charconv>
 
 #include <fmt/format.h>
 
+#include "rig/cli/validators.hpp"
+#include "rig/io/error.hpp"
 #include "rig/io/flag_checks.hpp"
 
-namespace rig::plot {
+namespace rig::cli {
+
+using plot::HLine;
 
 namespace {
 
@@ -45,7 +49,7 @@ CLI::Validator size_check() {
         const auto x = text.find('x');
         if (x == std::string::npos)
           return fmt::format("'{}' is not WIDTHxHEIGHT: expected pixels such as 800x600", io::clip_text(text));
-        const auto side = io::number_between(side_min, side_max);
+        const auto side = number_between(side_min, side_max);
         std::string w = text.substr(0, x), h = text.substr(x + 1);
         if (auto why = side(w); !why.empty()) return "width " + why;
         if (auto why = side(h); !why.empty()) return "height " + why;
@@ -59,7 +63,7 @@ CLI::Validator hline_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         std::string value = text.substr(0, text.find(':'));
-        if (auto why = io::finite_number()(value); !why.empty()) return why + ", optionally followed by :LABEL";
+        if (auto why = finite_number()(value); !why.empty()) return why + ", optionally followed by :LABEL";
         return {};
       },
       "VALUE[:LABEL]", "hline_check");
@@ -67,11 +71,11 @@ CLI::Validator hline_check() {
 
 } // namespace
 
-void add_options(CLI::App& app, CommandLine& cl) {
+void add_log_plot_options(CLI::App& app, LogPlotCommandLine& cl) {
   app.add_option("files", cl.plot.files, "CSV logs to overlay (default: stdin)")->type_name("FILE...");
   app.add_option("-o,--output", cl.output.path, "picture to write: .svg, .png or .pdf (default: SVG on stdout, or a preview on a terminal)")
       ->type_name("PATH");
-  app.add_option("--format", cl.output.format, "svg, png, pdf or text (the terminal preview), whatever -o ends in")->type_name("FMT");
+  app.add_option("--format", cl.format, "svg, png, pdf or text (the terminal preview), whatever -o ends in")->type_name("FMT");
   app.add_option("--y", cl.y, "columns of the first panel, against x (default: every column but x)")->type_name("COLS");
   app.add_option("--x", cl.plot.x, "the x column (default: t, or the row number if there is no t)")->type_name("COL");
   app.add_option("--panel", cl.panels, "columns of one more panel below, sharing x (repeatable)")
@@ -92,7 +96,7 @@ void add_options(CLI::App& app, CommandLine& cl) {
       ->check(size_check());
   app.add_option("--dpi", cl.output.page.dpi, "PNG resolution, 10 to 2400: 96 is one pixel per CSS pixel (default 96)")
       ->type_name("DPI")
-      ->check(io::number_between(10, 2400));
+      ->check(number_between(10, 2400));
   app.footer(R"(Examples:
   log-plot --y x,y,theta -o pose.png run.csv       three series against t
   log-plot --xy x,y --xy x_ref,y_ref run.csv > path.svg
@@ -101,7 +105,7 @@ void add_options(CLI::App& app, CommandLine& cl) {
   log-plot --y x ref.csv run.csv --label ref --label sim -o cmp.svg)");
 }
 
-void finish(const CLI::App& app, CommandLine& cl) {
+void finish_log_plot(const CLI::App& app, LogPlotCommandLine& cl) {
   // panels: --y first, then each --panel
   if (!cl.y.empty()) cl.plot.panels.push_back(columns("--y", cl.y));
   for (const auto& p : cl.panels) cl.plot.panels.push_back(columns("--panel", p));
@@ -129,6 +133,13 @@ void finish(const CLI::App& app, CommandLine& cl) {
       cl.plot.hlines.push_back({panel, HLine{value, colon == std::string::npos ? "" : text.substr(colon + 1)}});
     }
   }
+  // --format
+  if (cl.format == "svg") cl.output.format = plot::Picture::svg;
+  else if (cl.format == "png") cl.output.format = plot::Picture::png;
+  else if (cl.format == "pdf") cl.output.format = plot::Picture::pdf;
+  else if (cl.format == "text") cl.output.format = plot::Picture::text;
+  else if (!cl.format.empty())
+    fail_usage(fmt::format("unknown --format '{}': expected svg, png, pdf or text", io::clip_text(cl.format)));
   // --size WxH
   const auto x = cl.size.find('x');
   double w = 0, h = 0;
@@ -139,4 +150,4 @@ void finish(const CLI::App& app, CommandLine& cl) {
   cl.output.page.height_px = h;
 }
 
-} // namespace rig::plot
+} // namespace rig::cli

@@ -5,20 +5,21 @@
 #include <vector>
 
 #include "rig/io/error.hpp"
-#include "rig/plot/cli.hpp"
+#include "rig/cli/log_plot.hpp"
 
 using namespace rig::plot;
+using rig::cli::LogPlotCommandLine;
 
 namespace {
-CommandLine parse(std::vector<std::string> args) {
+LogPlotCommandLine parse(std::vector<std::string> args) {
   CLI::App app{"test"};
-  CommandLine cl;
-  add_options(app, cl);
+  LogPlotCommandLine cl;
+  rig::cli::add_log_plot_options(app, cl);
   args.insert(args.begin(), "log-plot");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   app.parse(static_cast<int>(argv.size()), argv.data());
-  finish(app, cl);
+  rig::cli::finish_log_plot(app, cl);
   return cl;
 }
 } // namespace
@@ -81,5 +82,18 @@ TEST_CASE("bad values are usage errors") {
       // a flag's check failed in CLI11: a usage error too (run_program exits 2), naming the flag
       CHECK(std::string(e.what()).find(args[0]) != std::string::npos);
     }
+  }
+}
+
+TEST_CASE("--format names the picture's format; an unknown one is a usage error") {
+  CHECK(parse({"--format", "text"}).output.format == Picture::text);
+  CHECK(parse({"--format", "png", "-o", "x.out"}).output.format == Picture::png);
+  CHECK_FALSE(parse({"-o", "x.svg"}).output.format.has_value());
+  try {
+    (void)parse({"--format", "gif"});
+    FAIL("no error");
+  } catch (const rig::Error& e) {
+    CHECK(e.code() == rig::Exit::usage);
+    CHECK(e.message() == "unknown --format 'gif': expected svg, png, pdf or text");
   }
 }

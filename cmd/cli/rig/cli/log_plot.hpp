@@ -1,5 +1,5 @@
 #pragma once
-// The command line of log-plot: CLI11 options and their meaning as PlotOptions/OutputOptions.
+// The command line of log-plot: CLI11 options and their meaning as rig::plot::LogPlotOptions.
 #include <string>
 #include <vector>
 
@@ -7,12 +7,13 @@
 
 #include "rig/plot/log_plot.hpp"
 
-namespace rig::plot {
+namespace rig::cli {
 
 //! The command line as given, and the options it means once finish() has run.
-struct CommandLine {
-  PlotOptions plot;
-  OutputOptions output;
+struct LogPlotCommandLine {
+  plot::PlotOptions plot;
+  plot::OutputOptions output;
+  std::string format;              //!< --format as given; empty: by -o
   std::string y;                   //!< --y COLS: the first panel
   std::vector<std::string> panels; //!< --panel COLS: one more panel each
   std::vector<std::string> xy;     //!< --xy X,Y
@@ -21,10 +22,11 @@ struct CommandLine {
 };
 
 //! Adds log-plot's options, its positional FILE arguments and its help footer to an app.
-void add_options(CLI::App& app, CommandLine& cl);
+void add_log_plot_options(CLI::App& app, LogPlotCommandLine& cl);
 
 //! Turns the parsed strings into options: column lists split at commas, sizes and limits read,
-//! and each --hline given to the panel named last before it. Bad values are usage errors.
-void finish(const CLI::App& app, CommandLine& cl);
+//! each --hline given to the panel named last before it, and --format named. Bad values are
+//! usage errors.
+void finish_log_plot(const CLI::App& app, LogPlotCommandLine& cl);
 
-} // namespace rig::plot
+} // namespace rig::cli

@@ -1,0 +1,68 @@
+#include "rig/cli/program.hpp"
+
+#include <ios>
+#include <iostream>
+#include <new>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "rig/cli/validators.hpp"
+#include "rig/io/error.hpp"
+#include "rig/version.hpp"
+
+namespace rig::cli {
+
+int run_program(std::string_view program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const CLI::CallForHelp&) {
+    return 0; // help was printed by parse()
+  } catch (const CLI::CallForAllHelp&) {
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << fmt::format("{}: {}\n{}: try '{} --help'\n", program, e.what(), program, program);
+    return static_cast<int>(Exit::usage);
+  } catch (const Error& e) {
+    std::cerr << e.diagnostic(program) << '\n';
+    return static_cast<int>(e.code());
+  } catch (const std::ios_base::failure& e) {
+    // a read that failed below the stream (EIO, a file that vanished): an I/O error, said plainly
+    std::cerr << fmt::format("{}: cannot read the input: {}\n", program, e.code().message());
+    return static_cast<int>(Exit::io);
+  } catch (const std::bad_alloc&) {
+    std::cerr << fmt::format("{}: out of memory\n", program);
+    return static_cast<int>(Exit::failed);
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("{}: {}\n", program, e.what());
+    return static_cast<int>(Exit::failed);
+  }
+}
+
+void parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    throw;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    throw;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << app.get_name() << ' ' << rig::version << '\n';
+    throw;
+  }
+}
+
+CLI::Option* add_precision_option(CLI::App& app, int& precision) {
+  return app.add_option("--precision", precision, "significant digits of numbers (default: shortest text that reads back exactly)")
+      ->check(integer_between(1, 17))
+      ->type_name("N");
+}
+
+bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1; }
+bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+} // namespace rig::cli

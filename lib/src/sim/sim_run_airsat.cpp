@@ -1,0 +1,44 @@
+// sim-run airsat's wiring (sim_run_airsat.hpp): every input loaded and checked, then one run.
+#include "rig/sim/sim_run_airsat.hpp"
+
+#include <optional>
+
+#include "rig/io/csv.hpp"
+#include "rig/io/files.hpp"
+#include "rig/io/json.hpp"
+#include "rig/sim/airsat_model.hpp"
+#include "rig/sim/gains.hpp"
+#include "rig/sim/reference.hpp"
+#include "rig/sim/run_streams.hpp"
+#include "rig/sim/scenario.hpp"
+
+namespace rig::sim {
+
+int sim_run_airsat(const AirsatRunOptions& o, const io::Streams& streams) {
+  check_run_streams(o.reference, o.gains, o.summary, o.output);
+
+  // the board's gains are checked against the model's control period
+  const AirsatModel model = load_airsat_model(o.model);
+  const auto gains = o.gains == "-" ? read_gains(io::read_json(streams.in, "<stdin>"), model.control_period_s)
+                                    : load_gains(o.gains, model.control_period_s);
+  const Scenario scenario = o.scenario.empty() ? Scenario{} : load_scenario(o.scenario);
+
+  // the whole reference, every row checked, before the log's first byte
+  io::Input in(o.reference, streams.in);
+  io::CsvReader reader(in.stream(), in.name());
+  const Reference reference(reader);
+
+  // the log and the summary appear only when the run succeeds (streamed outputs aside)
+  io::Output log(o.output, streams.out);
+  std::optional<io::Output> summary;
+  if (!o.summary.empty()) summary.emplace(o.summary, streams.out);
+  const RunSummary result = run_airsat(model, gains, scenario, o.run, reference, log.stream(), streams.provenance.comment());
+  log.commit();
+  if (summary) {
+    write_summary(summary->stream(), result);
+    summary->commit();
+  }
+  return 0;
+}
+
+} // namespace rig::sim
