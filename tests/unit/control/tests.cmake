@@ -8,4 +8,5 @@ rig_add_unit_tests(control
   ${CMAKE_CURRENT_LIST_DIR}/lyapunov_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/place_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pid_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/state_space_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/state_space_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/lqi_gains_test.cpp)

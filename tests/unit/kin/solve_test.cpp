@@ -7,14 +7,16 @@
 
 #include "rig/io/csv.hpp"
 #include "rig/kin/solve.hpp"
+#include "rig/version.hpp"
 
 using namespace rig::kin;
 
 namespace {
+const rig::io::Provenance kProvenance{"kin-solve", {"test"}};
 std::string run(const SolveOptions& o, const std::string& in, std::string* err = nullptr) {
   std::istringstream is(in);
   std::ostringstream os, es;
-  CHECK(solve(o, is, "<stdin>", os, es, "# kin-solve test") == 0);
+  CHECK(solve(o, is, "<stdin>", os, es, kProvenance) == 0);
   if (err != nullptr) *err = es.str();
   return os.str();
 }
@@ -23,7 +25,7 @@ rig::Error failure(const SolveOptions& o, const std::string& in, std::string& ou
   std::istringstream is(in);
   std::ostringstream os, es;
   try {
-    solve(o, is, "<stdin>", os, es, "# kin-solve test");
+    solve(o, is, "<stdin>", os, es, kProvenance);
   } catch (const rig::Error& e) {
     out = os.str();
     return e;
@@ -42,7 +44,8 @@ TEST_CASE("forward: leg columns of DESIGN.md, extra columns passed through, flag
   const std::string out = run({}, "# from a test\nt,v,vn,omega,run\n0,0.5,0,0,7\n0.5,0,0,0,7\n");
   const auto t = table(out);
   CHECK(t.comments.front() == "# from a test");
-  CHECK(t.comments.back() == "# kin-solve test");
+  CHECK(t.comments.back() == kProvenance.comment());
+  CHECK(t.comments.back() == "# kin-solve " + std::string(rig::version) + " test");
   for (const char* c : {"t", "v", "vn", "omega", "run", "leg0_steer", "leg3_wheel", "leg2_icr", "leg1_over_rate", "scale"})
     CHECK(t.find(c).has_value());
   CHECK(t.data[*t.find("run")][1] == 7);

@@ -79,18 +79,18 @@ inline std::string read_file(const std::string& path) {
 }
 
 //! A reference as gen-trajectory writes it, generated in-process by the traj library.
-inline std::string generated(const traj::GenerateOptions& o) {
+inline std::string generated(const traj::GenTrajectoryOptions& o) {
   std::istringstream in;
   std::ostringstream out;
-  traj::generate(o, in, "-", out, "# test");
+  traj::generate(o, in, "-", out, rig::io::Provenance{"test", {}});
   return out.str();
 }
 
 //! The thesis's sine (4.2.4, Table 4.2): gen-trajectory sine --a1 0.1 --a2 0.5 --omega 0.1
 //! --t-end 25 --vmax 0.06 --amax 0.002 --dt 0.1 --duration 100 (heading along the tangent, Fig. 4.19).
 inline std::string thesis_sine_ref() {
-  traj::GenerateOptions o;
-  o.shape = "sine";
+  traj::GenTrajectoryOptions o;
+  o.shape = traj::Shape::sine;
   o.a1 = 0.1;
   o.a2 = 0.5;
   o.omega = 0.1;
@@ -105,11 +105,11 @@ inline std::string thesis_sine_ref() {
 //! The 30-degree rotation of 7.2.1: gen-trajectory rotate --angle pi/6 --omega-max 0.075
 //! --alpha-max 0.015 --duration 60.
 inline std::string rotation_ref() {
-  traj::GenerateOptions o;
-  o.shape = "rotate";
+  traj::GenTrajectoryOptions o;
+  o.shape = traj::Shape::rotate;
   o.angle_rad = 0.5235987755982988;
-  o.omega_max = 0.075;
-  o.alpha_max = 0.015;
+  o.heading.omega_max = 0.075;
+  o.heading.alpha_max = 0.015;
   o.period_s = 0.1;
   o.duration_s = 60;
   return generated(o);

@@ -16,8 +16,8 @@ namespace {
 
 // gen-trajectory hold --duration d, in-process
 std::string hold_ref(double duration_s) {
-  rig::traj::GenerateOptions o;
-  o.shape = "hold";
+  rig::traj::GenTrajectoryOptions o;
+  o.shape = rig::traj::Shape::hold;
   o.duration_s = duration_s;
   return rig::test::generated(o);
 }

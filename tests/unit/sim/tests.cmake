@@ -8,5 +8,6 @@ rig_add_unit_tests(sim
   ${CMAKE_CURRENT_LIST_DIR}/reference_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_timeline_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/envelope_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/run_streams_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/run_streams_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sim_run_airsat_test.cpp)
 target_compile_definitions(unit_sim PRIVATE RIG_SIM_FIXTURES="${CMAKE_CURRENT_LIST_DIR}/fixtures")
