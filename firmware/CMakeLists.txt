@@ -1,26 +1,49 @@
-# The portable firmware core: header-only, compiled into lib (software in the loop) and, as a
-# test, with arm-none-eabi-g++ for the boards (DESIGN.md, The portable core).
-add_library(rig_firmware_core INTERFACE)
-target_include_directories(rig_firmware_core INTERFACE
-  ${CMAKE_CURRENT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/hal ${CMAKE_CURRENT_SOURCE_DIR}/host
-  ${CMAKE_CURRENT_SOURCE_DIR})
+# The portable firmware (DESIGN.md, The portable core): header-only, compiled into lib (software in
+# the loop) and, as a test, with arm-none-eabi-g++ for the boards.
+#   rigfw_core    what any board uses: firmware/core (rigfw/) and the generic hal (righal/)
+#   rigfw_airsat  the Airsat board: its modules, its hal and the app (firmware/airsat)
+#   rigfw_joint   the wheel-legged robot's non-rigid joint board (firmware/joint)
+#   rigfw_host    the host implementation of the hal (firmware/host), for lib and the tests only
+add_library(rigfw_core INTERFACE)
+target_include_directories(rigfw_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/hal)
+
+# the boards' headers are named from this folder: "airsat/airsat_app.hpp", "joint/joint_app.hpp"
+set(rigfw_boards airsat joint)
+foreach(board IN LISTS rigfw_boards)
+  add_library(rigfw_${board} INTERFACE)
+  target_include_directories(rigfw_${board} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(rigfw_${board} INTERFACE rigfw_core)
+endforeach()
+
+add_library(rigfw_host INTERFACE)
+target_include_directories(rigfw_host INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/host)
+target_link_libraries(rigfw_host INTERFACE rigfw_airsat)
 
 # Cross-compile check, one CTest per board CPU (Teensy 4.1: cortex-m7; Nano 33 IoT: cortex-m0plus).
-# Every core header is compiled, and the Airsat app is linked with newlib-nano, -fno-exceptions and
-# -fno-rtti; the linked image's symbol table must then hold no allocator (malloc, operator new), no
-# exception machinery (__cxa_throw, unwinder) and no typeinfo. Checking the linked image, after
-# --gc-sections, is the direct test of "no heap": it catches a call hidden in any inline function,
-# which compiler flags alone cannot.
+# Every core, hal and board header is compiled on its own, and every board's app is linked
+# (<board>/link_check.cpp) with newlib-nano, -fno-exceptions and -fno-rtti; each linked image's
+# symbol table must then hold no allocator (malloc, operator new), no exception machinery
+# (__cxa_throw, unwinder) and no typeinfo. Checking the linked image, after --gc-sections, is the
+# direct test of "no heap": it catches a call hidden in any inline function, which compiler flags
+# alone cannot. Both apps are linked for both CPUs, whichever board carries them today.
 find_program(RIG_ARM_GXX arm-none-eabi-g++)
 find_program(RIG_ARM_NM arm-none-eabi-nm)
 if(RIG_TESTS AND RIG_ARM_GXX AND RIG_ARM_NM)
-  file(GLOB rigfw_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/rigfw/*.hpp)
+  # headers by the name they are included as: "rigfw/pid.hpp", "righal/clock.hpp", "joint/joint_app.hpp"
+  file(GLOB core_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR}/core/rigfw/*.hpp)
+  file(GLOB hal_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/hal ${CMAKE_CURRENT_SOURCE_DIR}/hal/righal/*.hpp)
+  set(rigfw_headers ${core_headers} ${hal_headers})
+  foreach(board IN LISTS rigfw_boards)
+    file(GLOB_RECURSE board_headers CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/${board}/*.hpp)
+    list(APPEND rigfw_headers ${board_headers})
+  endforeach()
   string(REPLACE ";" "|" rigfw_header_list "${rigfw_headers}")
+  string(REPLACE ";" "|" rigfw_board_list "${rigfw_boards}")
   foreach(cpu cortex-m7 cortex-m0plus)
     add_test(NAME firmware.cross.${cpu}
       COMMAND ${CMAKE_COMMAND} -DGXX=${RIG_ARM_GXX} -DNM=${RIG_ARM_NM} -DCPU=${cpu}
         -DFIRMWARE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross-${cpu}
-        "-DHEADERS=${rigfw_header_list}"
+        "-DHEADERS=${rigfw_header_list}" "-DAPPS=${rigfw_board_list}"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_check.cmake)
   endforeach()
 endif()

@@ -9,8 +9,10 @@ target_include_directories(rig PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(rig
-  PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11 rig_firmware_core
+  PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE Boost::boost PkgConfig::CAIRO Threads::Threads)
+# the board code lib runs in the loop: Airsat's gains type is in lib's headers, the host hal is not
+target_link_libraries(rig PUBLIC rigfw_airsat PRIVATE rigfw_host)
 target_compile_definitions(rig PRIVATE
   RIG_SOURCE_SHARE_DIR="${CMAKE_SOURCE_DIR}/share/rig"
   RIG_INSTALL_SHARE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/rig")

@@ -6,19 +6,20 @@
 
 #include "rigfw/board_state.hpp"
 #include "rigfw/command_line.hpp"
-#include "rigfw/dead_reckoning.hpp"
-#include "rigfw/lqi.hpp"
+#include "airsat/dead_reckoning.hpp"
+#include "airsat/lqi.hpp"
 #include "rigfw/mahony.hpp"
-#include "rigfw/motor_command.hpp"
+#include "rigfw/planar_state.hpp"
+#include "airsat/motor_command.hpp"
 #include "rigfw/rotation.hpp"
-#include "rigfw/valve_pwm.hpp"
+#include "airsat/valve_pwm.hpp"
 #include "righal/clock.hpp"
 #include "righal/imu.hpp"
 #include "righal/motor_driver.hpp"
-#include "righal/pose_source.hpp"
+#include "airsat/hal/pose_source.hpp"
 #include "righal/serial.hpp"
-#include "righal/trajectory.hpp"
-#include "righal/valves.hpp"
+#include "airsat/hal/trajectory.hpp"
+#include "airsat/hal/valves.hpp"
 
 namespace airsat {
 
@@ -55,8 +56,8 @@ struct Telemetry {
   rigfw::BoardState state = rigfw::BoardState::idle;
   uint32_t run_ticks = 0;   //!< control ticks into the trajectory
   S t_run_s = S(0);         //!< time into the trajectory: run_ticks * period, never a running sum
-  S x_est[6] = {};          //!< estimated x, y, theta, vx, vy, omega
-  S x_ref[6] = {};          //!< reference at t_run_s
+  rigfw::PlanarState<S> x_est; //!< estimated state
+  rigfw::PlanarState<S> x_ref; //!< reference at t_run_s
   S u_world[3] = {};        //!< LQI output: Fx, Fy (world), tau
   rigfw::Vec2<S> f_body;    //!< force command in the body frame
   S duty[rigfw::valve_count] = {};
@@ -85,7 +86,7 @@ class App {
         apply(io, rigfw::BoardEvent::trajectory_done, now);
         tel_.state = machine_.state;
       } else {
-        control(io, ref);
+        control(io, rigfw::planar_from_vector(ref));
         // a count times the period: a float sum would drift by a tick within minutes
         ++tel_.run_ticks;
         tel_.t_run_s = S(tel_.run_ticks) * config_.control_period_s;
@@ -135,43 +136,43 @@ class App {
     }
     if (config_.attitude == Sensing::imu) {
       if (have_imu) {
-        tel_.x_est[2] = yaw_;
-        tel_.x_est[5] = imu.gyro_rad_s[2];
+        tel_.x_est.theta = yaw_;
+        tel_.x_est.omega = imu.gyro_rad_s[2];
       }
     } else if (have_pose) {
-      tel_.x_est[2] = pose.state[2];
-      tel_.x_est[5] = pose.state[5];
+      tel_.x_est.theta = pose.state.theta;
+      tel_.x_est.omega = pose.state.omega;
     }
     if (config_.position == Sensing::imu) {
       if (have_imu) {
         using std::cos;
         using std::sin;
-        rigfw::dead_reckoning_update(dr_, rigfw::Vec2<S>{imu.accel_m_s2[0], imu.accel_m_s2[1]}, cos(tel_.x_est[2]), sin(tel_.x_est[2]), dt);
+        rigfw::dead_reckoning_update(dr_, rigfw::Vec2<S>{imu.accel_m_s2[0], imu.accel_m_s2[1]}, cos(tel_.x_est.theta), sin(tel_.x_est.theta), dt);
       }
-      tel_.x_est[0] = dr_.p_world.x;
-      tel_.x_est[1] = dr_.p_world.y;
-      tel_.x_est[3] = dr_.v_world.x;
-      tel_.x_est[4] = dr_.v_world.y;
+      tel_.x_est.x = dr_.p_world.x;
+      tel_.x_est.y = dr_.p_world.y;
+      tel_.x_est.vx = dr_.v_world.x;
+      tel_.x_est.vy = dr_.v_world.y;
     } else if (have_pose) {
-      tel_.x_est[0] = pose.state[0];
-      tel_.x_est[1] = pose.state[1];
-      tel_.x_est[3] = pose.state[3];
-      tel_.x_est[4] = pose.state[4];
+      tel_.x_est.x = pose.state.x;
+      tel_.x_est.y = pose.state.y;
+      tel_.x_est.vx = pose.state.vx;
+      tel_.x_est.vy = pose.state.vy;
     }
   }
 
   // the LQI law, the world force into the body by the measured heading, valves and wheel
-  void control(Io<S>& io, const S (&ref)[6]) {
+  void control(Io<S>& io, const rigfw::PlanarState<S>& ref) {
     using std::cos;
     using std::sin;
     const S dt = config_.control_period_s;
-    for (int i = 0; i < 6; ++i) tel_.x_ref[i] = ref[i];
+    tel_.x_ref = ref;
     rigfw::lqi_step(config_.gains, lqi_, tel_.x_est, ref, dt, tel_.u_world);
-    const S th = tel_.x_est[2];
+    const S th = tel_.x_est.theta;
     tel_.f_body = rigfw::world_to_body(rigfw::Vec2<S>{tel_.u_world[0], tel_.u_world[1]}, cos(th), sin(th));
     rigfw::valve_duties(config_.valves, tel_.f_body, tel_.duty);
     for (uint8_t v = 0; v < rigfw::valve_count; ++v) io.valves.set_duty(v, tel_.duty[v]);
-    tel_.motor = rigfw::motor_step(config_.motor, motor_, tel_.u_world[2], tel_.x_est[5] - ref[5], dt);
+    tel_.motor = rigfw::motor_step(config_.motor, motor_, tel_.u_world[2], tel_.x_est.omega - ref.omega, dt);
     tel_.wheel_speed_cmd_rad_s = motor_.speed_cmd_rad_s;
     io.motor.set(tel_.motor.enable, tel_.motor.reverse, tel_.motor.duty);
   }

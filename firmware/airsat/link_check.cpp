@@ -13,11 +13,12 @@ volatile bool g_motor_enable;
 volatile float g_sensor[12];
 
 struct BoardClock final : righal::Clock {
+  uint32_t now_us() override { return g_ticks * 10000u; }
   uint32_t now_ms() override { return g_ticks * 10u; }
 };
 struct BoardSerial final : righal::Serial {
   int read() override { return -1; }
-  void write(const char*, size_t) override {}
+  size_t write(const char*, size_t size) override { return size; }
 };
 struct BoardValves final : righal::Valves<float> {
   void set_duty(uint8_t channel, float duty) override { g_duty[channel & 3u] = duty; }
@@ -39,7 +40,7 @@ struct BoardImu final : righal::Imu<float> {
 };
 struct BoardPose final : righal::PoseSource<float> {
   bool read(righal::PoseSample<float>& s) override {
-    for (int i = 0; i < 6; ++i) s.state[i] = g_sensor[6 + i];
+    s.state = {g_sensor[6], g_sensor[7], g_sensor[8], g_sensor[9], g_sensor[10], g_sensor[11]};
     return true;
   }
 };

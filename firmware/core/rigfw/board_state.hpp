@@ -1,6 +1,7 @@
 #pragma once
-// The Airsat board's state machine (thesis 5.2, Figure 5.1): IDLE -> READY (countdown) ->
-// RUNNING -> COMPLETE -> IDLE, and EMERGENCY from any state, latched until a reset.
+// A board's run state machine, after the Airsat firmware's (thesis 5.2, Figure 5.1): IDLE ->
+// READY (countdown) -> RUNNING -> COMPLETE -> IDLE, and EMERGENCY from any state, latched until a
+// reset. The joint board runs the same machine with no countdown and no end of trajectory.
 #include <stdint.h>
 
 namespace rigfw {

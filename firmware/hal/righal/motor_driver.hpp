@@ -1,12 +1,14 @@
 #pragma once
-// hal: the reaction wheel's speed-controlled driver (DEC 50/5: ENABLE, direction, speed set value).
+// hal: a DC motor driver's three inputs, ENABLE, direction and a PWM duty. On an H-bridge (the
+// joints' DRV8871, paper 001 section 2.2) the duty is the fraction of the supply voltage applied;
+// on a speed-controlled driver (Airsat's DEC 50/5, thesis 5.1.3) it is the speed set value.
 
 namespace righal {
 
 template <class S>
 class MotorDriver {
  public:
-  //! ENABLE pin, direction pin, and the speed set value as a PWM duty in [0, 1].
+  //! ENABLE (false: outputs off, the motor coasts), direction (true: reverse) and duty in [0, 1].
   virtual void set(bool enable, bool reverse, S duty) = 0;
 
  protected:

@@ -8,15 +8,16 @@
 #include "righal/clock.hpp"
 #include "righal/imu.hpp"
 #include "righal/motor_driver.hpp"
-#include "righal/pose_source.hpp"
+#include "airsat/hal/pose_source.hpp"
 #include "righal/serial.hpp"
-#include "righal/trajectory.hpp"
-#include "righal/valves.hpp"
+#include "airsat/hal/trajectory.hpp"
+#include "airsat/hal/valves.hpp"
 
 namespace righost {
 
 struct Clock final : righal::Clock {
   std::uint32_t now = 0;
+  std::uint32_t now_us() override { return now * 1000u; }
   std::uint32_t now_ms() override { return now; }
 };
 
@@ -34,7 +35,10 @@ struct Serial final : righal::Serial {
     incoming.pop_front();
     return static_cast<unsigned char>(c);
   }
-  void write(const char* data, std::size_t size) override { sent.append(data, size); }
+  std::size_t write(const char* data, std::size_t size) override {
+    sent.append(data, size);
+    return size;
+  }
 };
 
 template <class S>

@@ -217,11 +217,13 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
       const double truth[6] = {s.x, s.y, s.theta, s.vx, s.vy, s.omega};
       double tracked[6] = {};
       if (uses_tracker) tracker.sample(s, tracked);
+      double sensed[6];
       for (int i = 0; i < 6; ++i) {
         const bool pos = i == 0 || i == 1 || i == 3 || i == 4;
         const bool use_tracker = pos ? sc.position == PositionSensing::tracker : sc.attitude == AttitudeSensing::tracker;
-        pose_pins.sample.state[i] = use_tracker ? tracked[i] : truth[i];
+        sensed[i] = use_tracker ? tracked[i] : truth[i];
       }
+      pose_pins.sample.state = rigfw::planar_from_vector(sensed);
       // the board's tick
       clock.now = static_cast<std::uint32_t>(std::llround(t * 1000.0));
       app.tick(io);
@@ -237,7 +239,7 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
       }
 
       // statistics over RUNNING ticks
-      const double ex = s.x - tel.x_ref[0], ey = s.y - tel.x_ref[1], eth = s.theta - tel.x_ref[2];
+      const double ex = s.x - tel.x_ref.x, ey = s.y - tel.x_ref.y, eth = s.theta - tel.x_ref.theta;
       const double epos = std::hypot(ex, ey);
       const bool running = tel.state == rigfw::BoardState::running;
       if (running) {
@@ -266,15 +268,20 @@ RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains
         put(static_cast<double>(tel.state));
         put(ref.t0_s() + static_cast<double>(source.last_k) * period); // the reference's own t of x_ref
         for (double v : truth) put(v);
-        for (double v : tel.x_ref) put(v);
+        put(tel.x_ref.x);
+        put(tel.x_ref.y);
+        put(tel.x_ref.theta);
+        put(tel.x_ref.vx);
+        put(tel.x_ref.vy);
+        put(tel.x_ref.omega);
         put(ex);
         put(ey);
         put(eth);
         put(epos);
-        put(tel.x_est[0]);
-        put(tel.x_est[1]);
-        put(tel.x_est[2]);
-        put(tel.x_est[5]);
+        put(tel.x_est.x);
+        put(tel.x_est.y);
+        put(tel.x_est.theta);
+        put(tel.x_est.omega);
         for (double v : tel.u_world) put(v);
         put(tel.f_body.x);
         put(tel.f_body.y);

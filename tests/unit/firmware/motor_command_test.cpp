@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "rigfw/motor_command.hpp"
+#include "airsat/motor_command.hpp"
 
 TEST_CASE("integrated torque, ramp limited, opposite to the body torque") {
   rigfw::MotorConfig<double> c;

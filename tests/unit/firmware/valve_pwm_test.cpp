@@ -1,7 +1,7 @@
 // Valve duties from the body-frame force by sign (thesis 5.1.3).
 #include <doctest/doctest.h>
 
-#include "rigfw/valve_pwm.hpp"
+#include "airsat/valve_pwm.hpp"
 
 TEST_CASE("each component opens the valve on its side, over twice one nozzle's thrust") {
   const rigfw::ValveConfig<double> c{0.5, 2};

@@ -9,7 +9,7 @@
 #include "rig/sim/airsat_model.hpp"
 #include "rig/sim/reference.hpp"
 #include "rig/sim/scenario.hpp"
-#include "rigfw/lqi.hpp"
+#include "airsat/lqi.hpp"
 
 namespace rig::sim {
 

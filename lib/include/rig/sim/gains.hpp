@@ -3,7 +3,7 @@
 #include <string>
 
 #include "rig/io/json.hpp"
-#include "rigfw/lqi.hpp"
+#include "airsat/lqi.hpp"
 
 namespace rig::sim {
 

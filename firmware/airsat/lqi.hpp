@@ -3,9 +3,12 @@
 // dz/dt = y_ref - y over the integrated outputs (x, y, theta); u = (Fx, Fy, tau) in the world frame.
 #include <stddef.h>
 
+#include "rigfw/planar_state.hpp"
+
 namespace rigfw {
 
-//! Gains of the law for 6 states (x, y, theta, vx, vy, omega), 3 inputs and 3 integrated outputs.
+//! Gains of the law for 6 states (columns in PlanarState's vector order: x, y, theta, vx, vy,
+//! omega), 3 inputs and 3 integrated outputs (x, y, theta).
 template <class S>
 struct LqiGains {
   S K_state[3][6] = {};
@@ -27,7 +30,11 @@ void lqi_reset(LqiState<S>& s) {
 //! One control period of `dt_s`: writes u from the present integrator, then integrates the
 //! output error forward (Euler, the board's own integration).
 template <class S>
-void lqi_step(const LqiGains<S>& g, LqiState<S>& s, const S (&x)[6], const S (&x_ref)[6], S dt_s, S (&u)[3]) {
+void lqi_step(const LqiGains<S>& g, LqiState<S>& s, const PlanarState<S>& state, const PlanarState<S>& ref, S dt_s,
+              S (&u)[3]) {
+  S x[6], x_ref[6];
+  planar_to_vector(state, x);
+  planar_to_vector(ref, x_ref);
   for (size_t r = 0; r < 3; ++r) {
     S acc = S(0);
     for (size_t c = 0; c < 6; ++c) acc -= g.K_state[r][c] * (x[c] - x_ref[c]);

@@ -1,12 +1,13 @@
 #pragma once
 // hal: an external pose measurement (an ideal sensor in simulation, or a tracking system).
+#include "rigfw/planar_state.hpp"
 
 namespace righal {
 
-//! Pose and twist in the world frame: x, y, theta, vx, vy, omega.
+//! Pose and twist in the world frame.
 template <class S>
 struct PoseSample {
-  S state[6] = {};
+  rigfw::PlanarState<S> state;
 };
 
 template <class S>

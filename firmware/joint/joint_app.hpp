@@ -1,0 +1,224 @@
+#pragma once
+// The joint board application of the wheel-legged robot (paper 001, sections 2.2-2.4): one
+// non-rigid joint, a motor coupled to its link through a spring, with an AS5048 absolute encoder on
+// each side. Every control period T it reads both angles, checks the spring and the end switches,
+// and while RUNNING applies the discrete LQI of joint_control.hpp, its voltage limited to the
+// driver's supply. A fault turns the motor off and is latched, with its code, until a reset.
+// The same code runs on the Nano 33 IoT and on the host.
+#include <stdint.h>
+
+#include "joint/hal/end_switches.hpp"
+#include "joint/joint_control.hpp"
+#include "rigfw/absolute_angle.hpp"
+#include "rigfw/board_state.hpp"
+#include "rigfw/command_line.hpp"
+#include "righal/absolute_encoder.hpp"
+#include "righal/clock.hpp"
+#include "righal/motor_driver.hpp"
+#include "righal/serial.hpp"
+
+namespace joint {
+
+//! Why the board turned its motor off; latched until a reset. The numbers cross the wire.
+enum class Fault : uint8_t {
+  none = 0,
+  link_encoder = 1,        //!< the link-side encoder did not answer
+  motor_encoder = 2,       //!< the motor-side encoder did not answer
+  spring_overextended = 3, //!< |theta_m - theta_j| beyond the spring's limit (section 2.2)
+  end_switch_low = 4,      //!< the reed switch at the negative end of travel closed
+  end_switch_high = 5,     //!< the reed switch at the positive end of travel closed
+};
+
+//! Lowercase name of a fault, for serial messages.
+constexpr const char* fault_name(Fault f) {
+  switch (f) {
+    case Fault::none: return "none";
+    case Fault::link_encoder: return "link_encoder";
+    case Fault::motor_encoder: return "motor_encoder";
+    case Fault::spring_overextended: return "spring_overextended";
+    case Fault::end_switch_low: return "end_switch_low";
+    case Fault::end_switch_high: return "end_switch_high";
+  }
+  return "unknown";
+}
+
+//! Read-only configuration (on the board: from flash, section 2.2).
+template <class S>
+struct Config {
+  rigfw::BoardConfig board{0}; //!< no countdown: the main board sequences its joints
+  Gains<S> gains;              //!< designed at period_us
+  uint32_t period_us = 5000;   //!< control period T (joint-lqi is designed at 200 Hz)
+  S supply_V = S(12);          //!< the driver's supply (12 V motors, DRV8871): |u| is limited to it
+  //! |theta_m - theta_j| beyond which the spring would be damaged. The paper gives no figure; set it
+  //! from the spring's travel.
+  S spring_extension_max_rad = S(0.35);
+  rigfw::AbsoluteAngleConfig link_encoder;  //!< theta_j
+  rigfw::AbsoluteAngleConfig motor_encoder; //!< theta_m ("Absolute Encoder In", on the motor side)
+};
+
+//! The hal the app runs on.
+template <class S>
+struct Io {
+  righal::Clock& clock;
+  righal::Serial& serial;
+  righal::MotorDriver<S>& motor;
+  righal::AbsoluteEncoder& link_encoder;
+  righal::AbsoluteEncoder& motor_encoder;
+  righal::EndSwitches& end_switches;
+};
+
+//! What the app measured and decided in its last control period (for logs and tests).
+template <class S>
+struct Telemetry {
+  rigfw::BoardState state = rigfw::BoardState::idle;
+  Fault fault = Fault::none;   //!< the first fault since the last reset
+  uint32_t periods = 0;        //!< control periods run
+  uint32_t missed_periods = 0; //!< periods skipped because tick() came more than a period late
+  uint32_t serial_dropped = 0; //!< message bytes the serial line did not take
+  S theta_ref_rad = S(0);
+  S omega_ref_rad_s = S(0);
+  S theta_j_rad = S(0);        //!< link angle
+  S omega_j_rad_s = S(0);      //!< link rate, backward difference over T
+  S theta_m_rad = S(0);        //!< motor-side angle
+  S spring_extension_rad = S(0); //!< theta_m - theta_j
+  S u_V = S(0);                //!< voltage commanded (0 with the motor off)
+  bool limited = false;        //!< u_V is at the supply
+};
+
+template <class S>
+class App {
+ public:
+  explicit App(const Config<S>& config)
+      : config_(config), law_(controller(config.gains, S(config.period_us) * S(1e-6), config.supply_V)) {}
+
+  //! The main board's reference. Entering RUNNING holds the link where it is until one arrives.
+  void set_reference(S theta_rad, S omega_rad_s) {
+    tel_.theta_ref_rad = theta_rad;
+    tel_.omega_ref_rad_s = omega_rad_s;
+  }
+
+  //! Call from the main loop, at least once a period: serial commands are taken on every call, the
+  //! control period runs when due (every period_us on the clock, without drift). True when it ran.
+  bool tick(Io<S>& io) {
+    const uint32_t now_ms = io.clock.now_ms();
+    for (int c = io.serial.read(); c >= 0; c = io.serial.read())
+      if (line_.push(static_cast<char>(c))) apply(io, rigfw::parse_command(line_.line()), now_ms);
+    const uint32_t now_us = io.clock.now_us();
+    if (!started_) {
+      next_us_ = now_us;
+      started_ = true;
+    }
+    // due when now - next (wrap-safe) is not negative; a call k periods late skips k periods
+    const uint32_t late = now_us - next_us_;
+    if (late >= 0x80000000u) return false;
+    const uint32_t missed = late / config_.period_us;
+    tel_.missed_periods += missed;
+    next_us_ += (missed + 1u) * config_.period_us;
+    period(io, now_ms);
+    return true;
+  }
+
+  [[nodiscard]] const Telemetry<S>& telemetry() const { return tel_; }
+  [[nodiscard]] rigfw::BoardState state() const { return machine_.state; }
+  [[nodiscard]] Fault fault() const { return tel_.fault; }
+
+ private:
+  // one control period: sense, check, advance the machine, drive or stop the motor
+  void period(Io<S>& io, uint32_t now_ms) {
+    ++tel_.periods;
+    Fault f = sense(io);
+    if (f == Fault::none) f = check(io);
+    if (f != Fault::none && tel_.fault == Fault::none) {
+      tel_.fault = f;
+      say(io, "fault ");
+      say(io, fault_name(f));
+      say(io, "\n");
+      apply(io, rigfw::BoardEvent::stop, now_ms);
+    }
+    apply(io, rigfw::BoardEvent::none, now_ms);
+    tel_.state = machine_.state;
+    if (machine_.state == rigfw::BoardState::running) control(io);
+    else motor_off(io);
+  }
+
+  // both angles; the link rate by a backward difference over the period
+  Fault sense(Io<S>& io) {
+    uint32_t counts = 0;
+    if (!io.link_encoder.read(counts)) return Fault::link_encoder;
+    const S theta_j = rigfw::absolute_angle_update<S>(config_.link_encoder, link_angle_, counts, io.link_encoder.resolution());
+    if (!io.motor_encoder.read(counts)) return Fault::motor_encoder;
+    tel_.theta_m_rad = rigfw::absolute_angle_update<S>(config_.motor_encoder, motor_angle_, counts, io.motor_encoder.resolution());
+    tel_.omega_j_rad_s = have_rate_ ? (theta_j - tel_.theta_j_rad) / period_s() : S(0);
+    have_rate_ = true;
+    tel_.theta_j_rad = theta_j;
+    tel_.spring_extension_rad = tel_.theta_m_rad - tel_.theta_j_rad;
+    return Fault::none;
+  }
+
+  // the spring's extension (section 2.2) and the end switches
+  Fault check(Io<S>& io) {
+    const S e = tel_.spring_extension_rad;
+    if (e > config_.spring_extension_max_rad || -e > config_.spring_extension_max_rad) return Fault::spring_overextended;
+    const righal::EndSwitchReading sw = io.end_switches.read();
+    if (sw.low) return Fault::end_switch_low;
+    if (sw.high) return Fault::end_switch_high;
+    return Fault::none;
+  }
+
+  // the law of joint_control.hpp; the voltage as direction and duty of the supply
+  void control(Io<S>& io) {
+    const S v[input_count] = {tel_.theta_ref_rad, tel_.omega_ref_rad_s, tel_.theta_j_rad, tel_.omega_j_rad_s, tel_.theta_m_rad};
+    S u[1];
+    rigfw::state_space_step(law_, law_state_, v, u);
+    tel_.u_V = u[0];
+    tel_.limited = law_state_.limited;
+    const S magnitude = u[0] < S(0) ? -u[0] : u[0];
+    const S duty = config_.supply_V > S(0) ? magnitude / config_.supply_V : S(0);
+    io.motor.set(true, u[0] < S(0), duty > S(1) ? S(1) : duty);
+  }
+
+  void motor_off(Io<S>& io) {
+    io.motor.set(false, false, S(0));
+    tel_.u_V = S(0);
+    tel_.limited = false;
+  }
+
+  // a state change: a reset clears the fault, RUNNING starts from rest at the present angle
+  void apply(Io<S>& io, rigfw::BoardEvent event, uint32_t now_ms) {
+    const rigfw::BoardState before = machine_.state;
+    if (event == rigfw::BoardEvent::reset) tel_.fault = Fault::none;
+    const rigfw::BoardState after = rigfw::board_step(config_.board, machine_, event, now_ms);
+    if (after == before) return;
+    if (after == rigfw::BoardState::running) {
+      rigfw::state_space_reset(law_state_);
+      set_reference(tel_.theta_j_rad, S(0));
+    } else {
+      motor_off(io);
+    }
+    say(io, "state ");
+    say(io, rigfw::state_name(after));
+    say(io, "\n");
+  }
+
+  void say(Io<S>& io, const char* text) {
+    uint32_t n = 0;
+    while (text[n] != '\0') ++n;
+    tel_.serial_dropped += static_cast<uint32_t>(n - io.serial.write(text, n));
+  }
+
+  S period_s() const { return S(config_.period_us) * S(1e-6); }
+
+  Config<S> config_;
+  Controller<S> law_;
+  rigfw::StateSpaceState<S, 1> law_state_;
+  rigfw::BoardMachine machine_;
+  rigfw::LineBuffer<32> line_;
+  rigfw::AbsoluteAngleState link_angle_;
+  rigfw::AbsoluteAngleState motor_angle_;
+  bool have_rate_ = false;
+  bool started_ = false;
+  uint32_t next_us_ = 0;
+  Telemetry<S> tel_;
+};
+
+} // namespace joint

@@ -1,0 +1,69 @@
+// The joint app built for the board's CPU as a test (firmware/CMakeLists.txt): App<float> on a hal
+// whose methods only touch volatile memory, so the linker must resolve everything the portable
+// code needs without a heap, exceptions or RTTI. A link check, not a board port: the Nano 33 IoT's
+// drivers (AS5048B over I2C, the DRV8871's PWM pins, the reed switches' inputs) would implement
+// the same righal interfaces.
+#include "joint/joint_app.hpp"
+
+namespace {
+
+volatile uint32_t g_us = 0;
+volatile uint32_t g_counts[2];
+volatile bool g_switch[2];
+volatile bool g_motor_enable;
+volatile bool g_motor_reverse;
+volatile float g_motor_duty;
+volatile char g_tx;
+volatile int g_rx = -1;
+
+struct BoardClock final : righal::Clock {
+  uint32_t now_us() override { return g_us; }
+  uint32_t now_ms() override { return g_us / 1000u; }
+};
+struct BoardSerial final : righal::Serial {
+  int read() override { return g_rx; }
+  size_t write(const char* data, size_t size) override {
+    if (size > 0) g_tx = data[0];
+    return size > 0 ? 1u : 0u;
+  }
+};
+struct BoardMotor final : righal::MotorDriver<float> {
+  void set(bool enable, bool reverse, float duty) override {
+    g_motor_enable = enable;
+    g_motor_reverse = reverse;
+    g_motor_duty = duty;
+  }
+};
+struct BoardEncoder final : righal::AbsoluteEncoder {
+  explicit BoardEncoder(int which) : which_(which) {}
+  uint32_t resolution() override { return 16384u; }
+  bool read(uint32_t& counts) override {
+    counts = g_counts[which_] & 0x3fffu;
+    return true;
+  }
+  int which_;
+};
+struct BoardSwitches final : righal::EndSwitches {
+  righal::EndSwitchReading read() override { return {g_switch[0], g_switch[1]}; }
+};
+
+} // namespace
+
+int main() {
+  static BoardClock clock;
+  static BoardSerial serial;
+  static BoardMotor motor;
+  static BoardEncoder link(0), motor_side(1);
+  static BoardSwitches switches;
+  static joint::Io<float> io{clock, serial, motor, link, motor_side, switches};
+  static joint::Config<float> config;
+  config.gains.K_state[0] = -153.2865f;
+  config.gains.K_state[1] = 4.220591f;
+  config.gains.K_state[2] = 413.76083f;
+  config.gains.K_integral = -1010.9695f;
+  static joint::App<float> app(config);
+  for (;;) {
+    if (app.tick(io)) app.set_reference(static_cast<float>(g_counts[0]) * 1e-4f, 0.0f);
+    g_us = g_us + 100u;
+  }
+}
