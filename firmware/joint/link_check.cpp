@@ -4,6 +4,7 @@
 // drivers (AS5048B over I2C, the DRV8871's PWM pins, the reed switches' inputs) would implement
 // the same righal interfaces.
 #include "joint/joint_app.hpp"
+#include "joint/settings.hpp"
 
 namespace {
 
@@ -15,6 +16,7 @@ volatile bool g_motor_reverse;
 volatile float g_motor_duty;
 volatile char g_tx;
 volatile int g_rx = -1;
+volatile uint8_t g_flash[256];
 
 struct BoardClock final : righal::Clock {
   uint32_t now_us() override { return g_us; }
@@ -43,6 +45,23 @@ struct BoardEncoder final : righal::AbsoluteEncoder {
   }
   int which_;
 };
+struct BoardFlash final : righal::Flash {
+  uint32_t size() override { return sizeof(g_flash); }
+  uint32_t erase_unit() override { return 64; }
+  uint32_t write_unit() override { return 4; }
+  righal::FlashResult erase(uint32_t offset) override {
+    for (uint32_t k = 0; k < 64; ++k) g_flash[offset + k] = 0xFF;
+    return righal::FlashResult::ok;
+  }
+  righal::FlashResult write(uint32_t offset, const uint8_t* data, uint32_t n) override {
+    for (uint32_t k = 0; k < n; ++k) g_flash[offset + k] = g_flash[offset + k] & data[k];
+    return righal::FlashResult::ok;
+  }
+  righal::FlashResult read(uint32_t offset, uint8_t* data, uint32_t n) override {
+    for (uint32_t k = 0; k < n; ++k) data[k] = g_flash[offset + k];
+    return righal::FlashResult::ok;
+  }
+};
 struct BoardSwitches final : righal::EndSwitches {
   righal::EndSwitchReading read() override { return {g_switch[0], g_switch[1]}; }
 };
@@ -56,11 +75,18 @@ int main() {
   static BoardEncoder link(0), motor_side(1);
   static BoardSwitches switches;
   static joint::Io<float> io{clock, serial, motor, link, motor_side, switches};
+  static BoardFlash flash;
   static joint::Config<float> config;
-  config.gains.K_state[0] = -153.2865f;
-  config.gains.K_state[1] = 4.220591f;
-  config.gains.K_state[2] = 413.76083f;
-  config.gains.K_integral = -1010.9695f;
+  // the board's own settings, or the design's gains written there on first boot
+  static joint::Settings settings;
+  if (joint::load_settings(flash, 0, settings) != rigfw::RecordStatus::ok) {
+    settings.K_state[0] = -153.2865f;
+    settings.K_state[1] = 4.220591f;
+    settings.K_state[2] = 413.76083f;
+    settings.K_integral = -1010.9695f;
+    (void)joint::store_settings(flash, 0, settings);
+  }
+  joint::apply_settings(settings, config);
   static joint::App<float> app(config);
   for (;;) {
     if (app.tick(io)) app.set_reference(static_cast<float>(g_counts[0]) * 1e-4f, 0.0f);

@@ -8,6 +8,7 @@ rig_add_unit_tests(firmware
   ${CMAKE_CURRENT_LIST_DIR}/airsat_app_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/absolute_angle_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_control_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/joint_app_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/joint_app_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stored_record_test.cpp)
 # the board apps on the host hal (rig keeps rigfw_host to itself)
 target_link_libraries(unit_firmware PRIVATE rigfw_airsat rigfw_joint rigfw_host)
