@@ -12,6 +12,7 @@
 #include "rigfw/planar_state.hpp"
 #include "airsat/motor_command.hpp"
 #include "rigfw/rotation.hpp"
+#include "rigfw/serial_text.hpp"
 #include "airsat/valve_pwm.hpp"
 #include "righal/clock.hpp"
 #include "righal/imu.hpp"
@@ -63,6 +64,7 @@ struct Telemetry {
   S duty[rigfw::valve_count] = {};
   rigfw::MotorOutput<S> motor;
   S wheel_speed_cmd_rad_s = S(0);
+  uint32_t serial_dropped = 0; //!< message bytes the serial line did not take
 };
 
 template <class S>
@@ -112,15 +114,7 @@ class App {
       tel_.t_run_s = S(0);
     }
     if (after != rigfw::BoardState::running) actuators_off(io);
-    say(io, "state ");
-    say(io, rigfw::state_name(after));
-    say(io, "\n");
-  }
-
-  void say(Io<S>& io, const char* text) {
-    uint32_t n = 0;
-    while (text[n] != '\0') ++n;
-    io.serial.write(text, n);
+    tel_.serial_dropped += static_cast<uint32_t>(rigfw::write_message(io.serial, "state", rigfw::state_name(after)));
   }
 
   // heading and position from the configured sources (thesis 5.1.2)

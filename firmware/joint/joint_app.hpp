@@ -12,6 +12,7 @@
 #include "rigfw/absolute_angle.hpp"
 #include "rigfw/board_state.hpp"
 #include "rigfw/command_line.hpp"
+#include "rigfw/serial_text.hpp"
 #include "righal/absolute_encoder.hpp"
 #include "righal/clock.hpp"
 #include "righal/motor_driver.hpp"
@@ -130,9 +131,7 @@ class App {
     if (f == Fault::none) f = check(io);
     if (f != Fault::none && tel_.fault == Fault::none) {
       tel_.fault = f;
-      say(io, "fault ");
-      say(io, fault_name(f));
-      say(io, "\n");
+      tel_.serial_dropped += static_cast<uint32_t>(rigfw::write_message(io.serial, "fault", fault_name(f)));
       apply(io, rigfw::BoardEvent::stop, now_ms);
     }
     apply(io, rigfw::BoardEvent::none, now_ms);
@@ -195,15 +194,7 @@ class App {
     } else {
       motor_off(io);
     }
-    say(io, "state ");
-    say(io, rigfw::state_name(after));
-    say(io, "\n");
-  }
-
-  void say(Io<S>& io, const char* text) {
-    uint32_t n = 0;
-    while (text[n] != '\0') ++n;
-    tel_.serial_dropped += static_cast<uint32_t>(n - io.serial.write(text, n));
+    tel_.serial_dropped += static_cast<uint32_t>(rigfw::write_message(io.serial, "state", rigfw::state_name(after)));
   }
 
   S period_s() const { return S(config_.period_us) * S(1e-6); }

@@ -278,7 +278,7 @@ TEST_CASE("what the serial line does not take is counted, not retried") {
   Rig r(config());
   r.serial.room = 4;
   r.start();
-  CHECK(r.serial.sent == "statread\nstatrunn\n");
-  // "state " "ready" "\n" "state " "running" "\n": 6+5+1+6+7+1 = 26 bytes, 4+4+1+4+4+1 = 18 taken
-  CHECK(r.app.telemetry().serial_dropped == 8);
+  CHECK(r.serial.sent == "stat read\nstat runn\n");
+  // "state" " " "ready" "\n", "state" " " "running" "\n": 1 + 1 + 1 + 3 bytes not taken
+  CHECK(r.app.telemetry().serial_dropped == 6);
 }
