@@ -48,7 +48,7 @@ template <class S>
 struct Config {
   rigfw::BoardConfig board{0}; //!< no countdown: the main board sequences its joints
   Gains<S> gains;              //!< designed at period_us
-  uint32_t period_us = 5000;   //!< control period T (joint-lqi is designed at 200 Hz)
+  uint32_t period_us = 5000;   //!< control period T (> 0; joint-lqi is designed at 200 Hz)
   S supply_V = S(12);          //!< the driver's supply (12 V motors, DRV8871): |u| is limited to it
   //! |theta_m - theta_j| beyond which the spring would be damaged. The paper gives no figure; set it
   //! from the spring's travel.
@@ -112,9 +112,10 @@ class App {
     // due when now - next (wrap-safe) is not negative; a call k periods late skips k periods
     const uint32_t late = now_us - next_us_;
     if (late >= 0x80000000u) return false;
-    const uint32_t missed = late / config_.period_us;
+    const uint32_t period_us = config_.period_us > 0u ? config_.period_us : 1u;
+    const uint32_t missed = late / period_us;
     tel_.missed_periods += missed;
-    next_us_ += (missed + 1u) * config_.period_us;
+    next_us_ += (missed + 1u) * period_us;
     period(io, now_ms);
     return true;
   }
