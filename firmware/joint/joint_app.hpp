@@ -1,5 +1,5 @@
 #pragma once
-// The joint board application of the wheel-legged robot (paper 001, sections 2.2-2.4): one
+// The joint board application of the wheel-legged robot (paper sections 2.2-2.4): one
 // non-rigid joint, a motor coupled to its link through a spring, with an AS5048 absolute encoder on
 // each side. Every control period T it reads both angles, checks the spring and the end switches,
 // and while RUNNING applies the discrete LQI of joint_control.hpp, its voltage limited to the

@@ -1,5 +1,5 @@
 #pragma once
-// The non-rigid joint's discrete LQI (paper 001, section 2.4.3: a state-space controller designed
+// The non-rigid joint's discrete LQI (paper section 2.4.3: a state-space controller designed
 // on a ZOH model of motor and joint) as a rigfw::state_space controller. States of the joint model
 // x = (theta_j, omega_j, theta_m): link angle and rate, motor-side angle; input u (V).
 //   u[k] = -K_state (x[k] - x_ref[k]) - K_integral z[k],   z[k+1] = z[k] + T (theta_ref - theta_j)

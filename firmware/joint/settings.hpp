@@ -1,5 +1,5 @@
 #pragma once
-// What a joint board keeps in its flash (paper 001, section 2.2): its place on the robot (joint 1
+// What a joint board keeps in its flash (paper section 2.2): its place on the robot (joint 1
 // of leg 0 is "joint10"), its encoders' offsets and its controller's parameters, so that any board
 // can be fitted to any joint and be configured there. Stored as a rigfw record of layout 1; the
 // layout is fixed (float, whatever scalar the app runs on).

@@ -1,6 +1,6 @@
 #pragma once
 // PID with a filtered derivative and anti-windup, for the hip joints' position loops and the
-// wheels' speed loops of the wheel-legged robot (paper 001, sections 2.4 and 3). Portable core:
+// wheels' speed loops of the wheel-legged robot (paper sections 2.4 and 3). Portable core:
 // no heap, no exceptions; S is float on the boards, double in tests.
 //   u = kp e + I + D,  e = setpoint - measurement
 //   D: kd s / (tf s + 1) acting on -measurement (no kick on a setpoint step), backward Euler

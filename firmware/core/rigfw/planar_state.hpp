@@ -1,7 +1,7 @@
 #pragma once
 // The state of a body moving in the plane: pose (x, y, theta) and twist (vx, vy, omega) in the
 // world frame, the six states of a planar free-flyer (thesis 4.2.4) and of the wheel-legged body
-// (paper 001, section 2.5). Named members in board code; the vector order, where a gain matrix
+// (paper section 2.5). Named members in board code; the vector order, where a gain matrix
 // needs one, is the one written here.
 
 namespace rigfw {

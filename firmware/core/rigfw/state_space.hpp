@@ -1,6 +1,6 @@
 #pragma once
 // A discrete state-space controller, as the non-rigid joints of the wheel-legged robot run
-// (paper 001, section 2.4.3: designed on a ZOH model of motor and joint):
+// (paper section 2.4.3: designed on a ZOH model of motor and joint):
 //   xc[k+1] = A xc[k] + B v[k],  u[k] = C xc[k] + D v[k],  u limited to [u_min, u_max]
 // where v is the controller's input vector (e.g. reference and measured angles). With N = 0
 // states it is a static gain u = D v (full state feedback: D = [K -K] on (x_ref, x)).

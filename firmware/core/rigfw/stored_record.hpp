@@ -1,5 +1,5 @@
 #pragma once
-// A fixed-layout record kept in a board's flash (paper 001, section 2.2: a joint's ID, encoder
+// A fixed-layout record kept in a board's flash (paper section 2.2: a joint's ID, encoder
 // offsets and controller parameters). The image at `offset`, padded with 0xFF to whole write units:
 //   magic (4 bytes) | layout (2) | size (2) | payload (size bytes) | crc (4)
 // little-endian, crc the CRC-32 (IEEE 802.3, reflected 0xEDB88320) of everything before it. The

@@ -1,7 +1,7 @@
 #pragma once
 // hal: a board's non-volatile memory, NOR-flash semantics: erasing sets a whole row or page to
 // 0xFF, writing can only clear bits of erased bytes. A joint board keeps its joint ID, encoder
-// offsets and controller parameters there (paper 001, section 2.2).
+// offsets and controller parameters there (paper section 2.2).
 #include <stdint.h>
 
 namespace righal {

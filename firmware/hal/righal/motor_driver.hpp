@@ -1,6 +1,6 @@
 #pragma once
 // hal: a DC motor driver's three inputs, ENABLE, direction and a PWM duty. On an H-bridge (the
-// joints' DRV8871, paper 001 section 2.2) the duty is the fraction of the supply voltage applied;
+// joints' DRV8871, paper section 2.2) the duty is the fraction of the supply voltage applied;
 // on a speed-controlled driver (Airsat's DEC 50/5, thesis 5.1.3) it is the speed set value.
 
 namespace righal {

@@ -1,5 +1,5 @@
 #pragma once
-// hal: a non-rigid joint's two reed end switches (Littelfuse 59025, paper 001 section 2.2), one at
+// hal: a non-rigid joint's two reed end switches (Littelfuse 59025, paper section 2.2), one at
 // each end of the link's travel, closed by a magnet before the link would hit the vehicle.
 
 namespace righal {

@@ -1,4 +1,4 @@
-// The joint board app on a fake hal and a simple model of the joint (paper 001, section 2.4, the
+// The joint board app on a fake hal and a simple model of the joint (paper section 2.4, the
 // model of share/rig/joint.json) integrated by semi-implicit Euler in 0.1 ms steps: it tracks a
 // step at its fixed period with the voltage within 12 V, reads through the 14-bit encoders' wrap,
 // and faults (motor off, code latched until a reset) on an over-extended spring and on either end
