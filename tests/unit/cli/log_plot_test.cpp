@@ -1,4 +1,4 @@
-// log-plot's command line: panels in order, each --hline in the panel named before it.
+// log-plot's command line: panels in order, each --hline in the panel named before it (in the suite, CI).
 #include <doctest/doctest.h>
 
 #include <string>

@@ -1,4 +1,4 @@
-// gen-trajectory's flag texts as values (cmd/cli/traj_flags.cpp).
+// gen-trajectory's flag texts as values (cmd/cli/traj_flags.cpp; in the suite, CI).
 #include <doctest/doctest.h>
 
 #include <functional>

@@ -1,8 +1,8 @@
+// The programs' flag checks (cmd/cli/validators.cpp; in the suite, CI).
 #include <doctest/doctest.h>
 
 #include <string>
 
-// The programs' flag checks (cmd/cli/validators.cpp).
 #include "rig/cli/validators.hpp"
 
 namespace cli = rig::cli;

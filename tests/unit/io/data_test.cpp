@@ -1,4 +1,4 @@
-// find_data (data.hpp): one search of share/rig for models, designs and scenarios.
+// find_data (data.hpp): one search of share/rig for models, designs and scenarios (in the suite, CI).
 #include <doctest/doctest.h>
 
 #include <cstdlib>

@@ -1,4 +1,4 @@
-// Provenance (streams.hpp): the line a program's outputs carry.
+// Provenance (streams.hpp): the line a program's outputs carry (in the suite, CI).
 #include <doctest/doctest.h>
 
 #include <string>
