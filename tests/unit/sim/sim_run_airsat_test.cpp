@@ -73,3 +73,25 @@ TEST_CASE("sim_run_airsat: -o and --summary files appear whole on success and st
   CHECK(out.str().empty());
   fs::remove_all(dir);
 }
+
+TEST_CASE("sim_run_airsat: gains \"-\" come on the job's input stream, the reference from its file") {
+  const fs::path dir = fs::temp_directory_path() / "rig-sim-run-airsat-stdin-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "ref.csv") << "t,x,y,theta,vx,vy,omega\n0,0,0,0,0,0,0\n1,0.001,0,0,0,0,0\n";
+  const std::string gains_file = golden::case_dir("sim-run") + "/gains.json";
+  AirsatRunOptions o;
+  o.reference = (dir / "ref.csv").string();
+  o.run.log_every = 20;
+  std::istringstream none;
+  std::ostringstream from_file, err;
+  o.gains = gains_file;
+  CHECK(sim_run_airsat(o, {none, from_file, err, {"sim-run", {}}}) == 0);
+  std::istringstream gains(rig_case::read_file(gains_file));
+  std::ostringstream from_stream;
+  o.gains = "-";
+  CHECK(sim_run_airsat(o, {gains, from_stream, err, {"sim-run", {}}}) == 0);
+  CHECK(from_stream.str() == from_file.str());
+  CHECK(from_file.str().size() > 200);
+  fs::remove_all(dir);
+}
