@@ -23,12 +23,14 @@ std::vector<Sample> samples() {
   return sample_all(p);
 }
 ExportInfo info() {
-  return {.provenance = {"gen-trajectory", {"line", "--to", "1,0"}},
+  return {.comments = {},
+          .provenance = {"gen-trajectory", {"line", "--to", "1,0"}},
           .shape = "line",
           .period_s = 0.5,
           .length_m = 1,
           .motion_time_s = 4,
-          .limits = {.v_max = 0.5, .a_max = 0.25}};
+          .limits = {.v_max = 0.5, .a_max = 0.25},
+          .heading = {}};
 }
 } // namespace
 
