@@ -2,7 +2,7 @@
 #include <doctest/doctest.h>
 
 #include "airsat/airsat_app.hpp"
-#include "righost/host_io.hpp"
+#include "righost/airsat_host.hpp"
 
 namespace {
 
@@ -16,22 +16,19 @@ struct Line final : righost::Trajectory<double>::Source {
   }
 };
 
+// the board on the host hal, its clock advanced by the 10 ms period after each tick
 struct Rig {
-  righost::Clock clock;
-  righost::Serial serial;
-  righost::Valves<double> valves;
-  righost::MotorDriver<double> motor;
-  righost::Imu<double> imu;
-  righost::PoseSource<double> pose;
-  righost::Trajectory<double> trajectory;
+  righost::AirsatHost<double> host;
+  righost::Serial& serial = host.serial;
+  righost::Valves<double>& valves = host.valves;
+  righost::MotorDriver<double>& motor = host.motor;
   Line line;
-  airsat::Io<double> io{clock, serial, valves, motor, imu, pose, trajectory};
   airsat::App<double> app;
-  explicit Rig(const airsat::Config<double>& c) : app(c) { trajectory.source = &line; }
+  explicit Rig(const airsat::Config<double>& c) : app(c) { host.trajectory.source = &line; }
   void ticks(int n) {
     for (int k = 0; k < n; ++k) {
-      app.tick(io);
-      clock.now += 10;
+      app.tick(host.io);
+      host.clock.now += 10;
     }
   }
 };
