@@ -11,6 +11,7 @@
 #include "rig/sim/airsat_model.hpp"
 #include "rig/sim/airsat_run.hpp"
 #include "rig/sim/gains.hpp"
+#include "rig/sim/joint_run.hpp"
 #include "rig/sim/reference.hpp"
 #include "rig/sim/run_streams.hpp"
 #include "rig/sim/scenario.hpp"
@@ -46,7 +47,22 @@ int main(int argc, char** argv) {
     airsat->add_option("--summary", summary_path, "write a JSON summary of the run to FILE");
     airsat->add_option("reference", input, "reference CSV (t, x, y, theta, vx, vy, omega); - for stdin")->capture_default_str();
     rig::io::add_precision_option(*airsat, opt.precision);
+
+    // sim-run joint: the single-joint spring rig (rig/sim/joint_run.hpp)
+    auto* joint = app.add_subcommand("joint", "the single-joint spring rig of the wheel-legged robot paper, section 3 (001)");
+    rig::sim::JointRunOptions joint_opt;
+    joint->add_option("--model", joint_opt.model, "rig model (rig.joint-rig/1), by name in share/rig or path")->capture_default_str();
+    joint->add_option("--release-angle", joint_opt.release_angle_rad, "angle the link is released from, rad from the spring's rest (default: the model's)")
+        ->check(rig::io::finite_number());
+    joint->add_option("--duration", joint_opt.duration_s, "simulated time in s (default: the model's)")->check(rig::io::positive_number());
+    joint->add_option("--dt", joint_opt.dt_s, "physics step in s; must divide the sample period")->check(rig::io::positive_number())->capture_default_str();
+    joint->add_option("--summary", joint_opt.summary, "write a JSON summary (settle and rise times) to FILE; - for stdout with -o");
+    joint->add_option("-o,--output", joint_opt.output, "write the log to FILE instead of standard output")->capture_default_str();
+    rig::io::add_precision_option(*joint, joint_opt.precision);
+
     rig::io::parse(app, argc, argv);
+    if (joint->parsed())
+      return rig::sim::sim_run_joint(joint_opt, rig::io::Streams{std::cin, std::cout, std::cerr, rig::io::Provenance::of("sim-run", argc, argv)});
     if (cutoff) opt.cutoff = true;
     rig::sim::check_run_streams(input, gains_path, summary_path);
 

@@ -6,6 +6,11 @@ target_sources(rig PRIVATE
   src/sim/airsat_stages.cpp
   src/sim/envelope.cpp
   src/sim/gains.cpp
+  src/sim/joint_job.cpp
+  src/sim/joint_model.cpp
+  src/sim/joint_plant.cpp
+  src/sim/joint_run.cpp
+  src/sim/joint_summary.cpp
   src/sim/loop.cpp
   src/sim/nozzle.cpp
   src/sim/reference.cpp
@@ -13,5 +18,6 @@ target_sources(rig PRIVATE
   src/sim/run_summary.cpp
   src/sim/run_timeline.cpp
   src/sim/scenario.cpp
+  src/sim/step_response.cpp
   src/sim/sensors.cpp
   src/sim/valve.cpp)

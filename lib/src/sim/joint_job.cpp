@@ -1,0 +1,53 @@
+// sim-run joint as one library call: the model, the checked settings, the log on -o or the
+// streams' out and the summary; every output is put in place only when the run succeeded.
+#include <filesystem>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "rig/io/error.hpp"
+#include "rig/io/files.hpp"
+#include "rig/io/flag_checks.hpp"
+#include "rig/sim/joint_run.hpp"
+#include "rig/sim/run_streams.hpp"
+
+namespace rig::sim {
+
+namespace {
+
+bool is_stdout(const std::string& path) { return path.empty() || path == "-"; }
+
+// the summary and the log must not land in one file
+void check_outputs(const JointRunOptions& o) {
+  if (o.summary.empty()) return;
+  if (is_stdout(o.output)) {
+    check_run_streams("", "", o.summary); // refuses "-" and the file standard output writes to
+    return;
+  }
+  std::error_code ec;
+  if (o.summary == o.output || (o.summary != "-" && std::filesystem::equivalent(o.summary, o.output, ec)))
+    fail_usage(fmt::format("--summary {}: that is the log's file (-o); give the summary a file of its own", io::clip_text(o.summary, 100)));
+}
+
+} // namespace
+
+int sim_run_joint(const JointRunOptions& o, const io::Streams& streams) {
+  check_outputs(o);
+  const JointModel m = load_joint_model(o.model);
+  const JointSettings settings = joint_settings(m, o);
+  // outputs open before any work: a directory or a file that may not be written fails here
+  std::optional<io::Output> log_file, summary_file;
+  if (!is_stdout(o.output)) log_file.emplace(o.output);
+  if (!o.summary.empty() && o.summary != "-") summary_file.emplace(o.summary);
+  std::ostream& log = log_file ? log_file->stream() : streams.out;
+  const JointSummary sum = run_joint(m, settings, log, streams.provenance.comment());
+  if (log_file) log_file->commit();
+  if (!o.summary.empty()) {
+    write_joint_summary(summary_file ? summary_file->stream() : streams.out, sum);
+    if (summary_file) summary_file->commit();
+    else streams.out.flush();
+  }
+  return 0;
+}
+
+} // namespace rig::sim
