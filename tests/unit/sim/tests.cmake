@@ -8,5 +8,10 @@ rig_add_unit_tests(sim
   ${CMAKE_CURRENT_LIST_DIR}/reference_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_timeline_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/envelope_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/run_streams_test.cpp)
-target_compile_definitions(unit_sim PRIVATE RIG_SIM_FIXTURES="${CMAKE_CURRENT_LIST_DIR}/fixtures")
+  ${CMAKE_CURRENT_LIST_DIR}/run_streams_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/loop_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/step_response_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/joint_plant_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/joint_run_test.cpp)
+target_compile_definitions(unit_sim PRIVATE RIG_SIM_FIXTURES="${CMAKE_CURRENT_LIST_DIR}/fixtures"
+  RIG_CLI_CASES="${CMAKE_SOURCE_DIR}/tests/cli")
