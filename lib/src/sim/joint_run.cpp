@@ -71,11 +71,16 @@ JointSettings joint_settings(const JointModel& m, const JointRunOptions& o) {
   s.dt_s = o.dt_s;
   s.precision = o.precision;
   const auto num = [](double v) { return io::number_for_message(v); };
-  // friction holds the link within |theta| <= f_c / k: released there it never moves
+  // friction holds the link within |theta| <= f_c / k: released there it never moves (the
+  // model's own release angle is a data error, the flag's a usage error)
   const double held = m.friction_Nm / m.stiffness_Nm_per_rad;
-  if (!std::isfinite(s.release_angle_rad) || std::abs(s.release_angle_rad) <= held)
+  if (!std::isfinite(s.release_angle_rad) || std::abs(s.release_angle_rad) <= held) {
+    if (!o.release_angle_rad)
+      fail_data(fmt::format("{}: /release_angle_rad {} rad: friction holds the link within {} rad of the spring's rest (f_c / k): expected a larger angle",
+                            m.name, num(s.release_angle_rad), num(held)));
     fail_usage(fmt::format("--release-angle {} rad: friction holds the link within {} rad of the spring's rest (f_c / k): expected a larger angle",
                            num(s.release_angle_rad), num(held)));
+  }
   if (std::abs(s.release_angle_rad) > m.travel_rad)
     fail_usage(fmt::format("--release-angle {} rad is beyond the spring's travel of {} rad", num(s.release_angle_rad), num(m.travel_rad)));
   if (!(s.duration_s > 0 && s.duration_s <= 600))

@@ -151,6 +151,10 @@ TEST_CASE("bad settings are refused as usage errors") {
   o.dt_s = 3e-4; // does not divide the 1 ms sample period
   CHECK(refused(o) == rig::Exit::usage);
   CHECK_THROWS_WITH(rig::sim::joint_settings(m, o), "--dt 0.0003 s must divide the rig's sample period 0.001 s");
+  // the model's own release angle where friction holds the link: the model is at fault
+  JointModel held = m;
+  held.release_angle_rad = 0.001;
+  CHECK(exit_of([&] { rig::sim::joint_settings(held, {}); }) == rig::Exit::data);
 }
 
 TEST_CASE("a model with a value unmarked, out of range, missing, or of another schema is refused") {

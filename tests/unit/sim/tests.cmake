@@ -10,6 +10,7 @@ rig_add_unit_tests(sim
   ${CMAKE_CURRENT_LIST_DIR}/envelope_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_streams_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/loop_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/airsat_columns_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/step_response_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_plant_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_run_test.cpp)

@@ -1,0 +1,46 @@
+// The log's column tables: names unique, t first, every unit an SI unit (or 1 for a count or
+// a flag), so the header, the rows and the units come from one place and say the same.
+#include <doctest/doctest.h>
+
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "rig/sim/joint_run.hpp"
+#include "rig/sim/loop.hpp"
+#include "sim/airsat_stages.hpp"
+
+namespace {
+
+const std::set<std::string> si_units = {"1", "s", "m", "rad", "m/s", "rad/s", "N", "N m", "V", "A", "Pa", "kg"};
+
+} // namespace
+
+TEST_CASE("airsat's columns: 41, t first, unique names, SI units") {
+  const auto columns = rig::sim::airsat_columns();
+  CHECK(columns.size() == 41);
+  CHECK(std::string(columns[0].name) == "t");
+  std::set<std::string> names;
+  for (const auto& c : columns) {
+    INFO(c.name);
+    CHECK(names.insert(c.name).second);
+    CHECK(si_units.count(c.unit) == 1);
+    CHECK(static_cast<bool>(c.value));
+  }
+  const auto header = rig::sim::column_names(columns);
+  CHECK(header[3] == "x");
+  CHECK(header.back() == "gas_used");
+}
+
+TEST_CASE("the joint's columns, as its summary lists them: t first, unique names, SI units") {
+  const rig::sim::JointModel m = rig::sim::load_joint_model("joint-rig");
+  std::ostringstream log;
+  const auto s = rig::sim::run_joint(m, rig::sim::joint_settings(m, {}), log, "# test");
+  REQUIRE(!s.columns.empty());
+  CHECK(s.columns[0].name == "t");
+  std::set<std::string> names;
+  for (const auto& c : s.columns) {
+    CHECK(names.insert(c.name).second);
+    CHECK(si_units.count(c.unit) == 1);
+  }
+}
