@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     rig::io::add_precision_option(*airsat, opt.precision);
 
     // sim-run joint: the single-joint spring rig (rig/sim/joint_run.hpp)
-    auto* joint = app.add_subcommand("joint", "the single-joint spring rig of the wheel-legged robot paper, section 3 (001)");
+    auto* joint = app.add_subcommand("joint", "the single-joint spring rig of the wheel-legged robot paper (section 3): settle and rise times");
     rig::sim::JointRunOptions joint_opt;
     joint->add_option("--model", joint_opt.model, "rig model (rig.joint-rig/1), by name in share/rig or path")->capture_default_str();
     joint->add_option("--release-angle", joint_opt.release_angle_rad, "angle the link is released from, rad from the spring's rest (default: the model's)")
@@ -59,6 +59,11 @@ int main(int argc, char** argv) {
     joint->add_option("--summary", joint_opt.summary, "write a JSON summary (settle and rise times) to FILE; - for stdout with -o");
     joint->add_option("-o,--output", joint_opt.output, "write the log to FILE instead of standard output")->capture_default_str();
     rig::io::add_precision_option(*joint, joint_opt.precision);
+    joint->footer(
+        "Examples:\n"
+        "  sim-run joint > joint.csv\n"
+        "  sim-run joint --release-angle 0.2 -o joint.csv --summary -\n"
+        "See sim-run(1); exit status: 0 ok, 1 diverged, 2 usage, 65 bad model, 66 missing model, 74 I/O error");
 
     rig::io::parse(app, argc, argv);
     if (joint->parsed())
