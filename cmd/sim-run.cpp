@@ -1,4 +1,4 @@
-// sim-run: the integrated simulator, running the boards' own control code (DESIGN.md).
+// sim-run: the integrated simulator, running the boards' own control code (doc/design.md).
 // Thin main: each subcommand's flags become its typed options, then one library call.
 #include <iostream>
 #include <limits>
@@ -7,16 +7,18 @@
 
 #include "rig/cli/program.hpp"
 #include "rig/cli/validators.hpp"
+#include "rig/sim/joint_run.hpp"
 #include "rig/sim/sim_run_airsat.hpp"
 
 namespace {
 
+using rig::cli::finite_number;
 using rig::cli::integer_between;
 using rig::cli::positive_number;
 
 // sim-run airsat's flags
 CLI::App* add_airsat(CLI::App& app, rig::sim::AirsatRunOptions& o, bool& cutoff) {
-  auto* airsat = app.add_subcommand("airsat", "the Airsat free-flyer: LQI board code, valves, reaction wheel (thesis 002)");
+  auto* airsat = app.add_subcommand("airsat", "the Airsat free-flyer: LQI board code, valves, reaction wheel (the Airsat thesis)");
   rig::sim::RunOptions& run = o.run;
   airsat->add_option("--gains", o.gains, "LQI gains from lqi-gains (rig.gains/1); - for stdin when the reference is a file")->required();
   airsat->add_option("--model", o.model, "plant model, by name in share/rig or path")->capture_default_str();
@@ -37,6 +39,25 @@ CLI::App* add_airsat(CLI::App& app, rig::sim::AirsatRunOptions& o, bool& cutoff)
   return airsat;
 }
 
+// sim-run joint's flags: the single-joint spring rig (rig/sim/joint_run.hpp)
+CLI::App* add_joint(CLI::App& app, rig::sim::JointRunOptions& o) {
+  auto* joint = app.add_subcommand("joint", "the single-joint spring rig of the wheel-legged robot paper (section 3): settle and rise times");
+  joint->add_option("--model", o.model, "rig model (rig.joint-rig/1), by name in share/rig or path")->capture_default_str();
+  joint->add_option("--release-angle", o.release_angle_rad, "angle the link is released from, rad from the spring's rest (default: the model's)")
+      ->check(finite_number());
+  joint->add_option("--duration", o.duration_s, "simulated time in s (default: the model's)")->check(positive_number());
+  joint->add_option("--dt", o.dt_s, "physics step in s; must divide the sample period")->check(positive_number())->capture_default_str();
+  joint->add_option("--summary", o.summary, "write a JSON summary (settle and rise times) to FILE; - for stdout with -o");
+  joint->add_option("-o,--output", o.output, "write the log to FILE instead of standard output")->capture_default_str();
+  rig::cli::add_precision_option(*joint, o.precision);
+  joint->footer(
+      "Examples:\n"
+      "  sim-run joint > joint.csv\n"
+      "  sim-run joint --release-angle 0.2 -o joint.csv --summary -\n"
+      "See sim-run(1); exit status: 0 ok, 1 diverged, 2 usage, 65 bad model, 66 missing model, 74 I/O error");
+  return joint;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -54,6 +75,8 @@ int main(int argc, char** argv) {
     rig::sim::AirsatRunOptions airsat_options;
     bool cutoff = false;
     CLI::App* airsat = add_airsat(app, airsat_options, cutoff);
+    rig::sim::JointRunOptions joint_options;
+    CLI::App* joint = add_joint(app, joint_options);
     rig::cli::parse(app, argc, argv);
 
     const rig::io::Streams streams{std::cin, std::cout, std::cerr, rig::io::Provenance::of("sim-run", argc, argv)};
@@ -61,6 +84,7 @@ int main(int argc, char** argv) {
       if (cutoff) airsat_options.run.cutoff = true;
       return rig::sim::sim_run_airsat(airsat_options, streams);
     }
+    if (joint->parsed()) return rig::sim::sim_run_joint(joint_options, streams);
     return 2; // require_subcommand(1) leaves no other way here
   });
 }
