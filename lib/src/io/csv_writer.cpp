@@ -133,12 +133,8 @@ void CsvWriter::comment(std::string_view text) {
 }
 
 void CsvWriter::comments(std::span<const std::string> received, const Provenance& provenance) {
-  comments(received, provenance.comment());
-}
-
-void CsvWriter::comments(std::span<const std::string> received, std::string_view provenance) {
   for (const auto& c : received) comment(c);
-  comment(provenance);
+  comment(provenance.comment());
 }
 
 void CsvWriter::header(std::span<const std::string> names) {

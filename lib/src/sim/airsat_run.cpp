@@ -11,7 +11,7 @@
 namespace rig::sim {
 
 RunSummary run_airsat(const AirsatModel& m, const rigfw::LqiGains<double>& gains, const Scenario& sc, const RunOptions& opt,
-                      const Reference& ref, std::ostream& out, const std::string& provenance) {
+                      const Reference& ref, std::ostream& out, const io::Provenance& provenance) {
   // the board ticks on physics step boundaries
   const LoopClock clock = loop_clock(m.control_period_s, opt.dt_s, "the board's control period");
   const RunTimeline tl = plan_run(m, sc, ref, opt.max_time_s);

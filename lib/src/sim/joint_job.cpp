@@ -40,7 +40,7 @@ int sim_run_joint(const JointRunOptions& o, const io::Streams& streams) {
   if (!is_stdout(o.output)) log_file.emplace(o.output);
   if (!o.summary.empty() && o.summary != "-") summary_file.emplace(o.summary);
   std::ostream& log = log_file ? log_file->stream() : streams.out;
-  const JointSummary sum = run_joint(m, settings, log, streams.provenance.comment());
+  const JointSummary sum = run_joint(m, settings, log, streams.provenance);
   if (log_file) log_file->commit();
   if (!o.summary.empty()) {
     write_joint_summary(summary_file ? summary_file->stream() : streams.out, sum);

@@ -91,7 +91,7 @@ JointSettings joint_settings(const JointModel& m, const JointRunOptions& o) {
   return s;
 }
 
-JointSummary run_joint(const JointModel& m, const JointSettings& settings, std::ostream& out, const std::string& provenance) {
+JointSummary run_joint(const JointModel& m, const JointSettings& settings, std::ostream& out, const io::Provenance& provenance) {
   const LoopClock clock = loop_clock(m.sample_period_s, settings.dt_s, "the rig's sample period");
   // the samples at k * period for k = 0 .. end, the last at or before the duration
   const auto end_tick = static_cast<std::int64_t>(std::floor(settings.duration_s / m.sample_period_s + 1e-9));
@@ -103,7 +103,7 @@ JointSummary run_joint(const JointModel& m, const JointSettings& settings, std::
   s.angle.reserve(static_cast<std::size_t>(end_tick) + 1);
 
   io::CsvWriter log(out, io::CsvWriter::Options{settings.precision, 32u << 20, false});
-  log.comment(provenance);
+  log.comment(provenance.comment());
   run_loop(loop, s, LoopPlan{clock, end_tick, 1}, log);
 
   JointSummary sum;

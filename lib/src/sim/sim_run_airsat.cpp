@@ -32,7 +32,7 @@ int sim_run_airsat(const AirsatRunOptions& o, const io::Streams& streams) {
   io::Output log(o.output, streams.out);
   std::optional<io::Output> summary;
   if (!o.summary.empty()) summary.emplace(o.summary, streams.out);
-  const RunSummary result = run_airsat(model, gains, scenario, o.run, reference, log.stream(), streams.provenance.comment());
+  const RunSummary result = run_airsat(model, gains, scenario, o.run, reference, log.stream(), streams.provenance);
   log.commit();
   if (summary) {
     write_summary(summary->stream(), result);

@@ -16,7 +16,7 @@ using rig::io::CsvWriter;
 TEST_CASE("writer: shortest round-trip numbers, comments, header") {
   std::ostringstream out;
   CsvWriter w(out);
-  w.comments(std::vector<std::string>{"# from upstream"}, "# prog 0.1.0 --flag");
+  w.comments(std::vector<std::string>{"# from upstream"}, rig::io::Provenance{"prog", {"--flag"}});
   w.header({"t", "x"});
   w.row({0.1, -0.0});
   w.row({1e-300, 123456789012.0});

@@ -35,7 +35,7 @@ TEST_CASE("airsat's columns: 41, t first, unique names, SI units") {
 TEST_CASE("the joint's columns, as its summary lists them: t first, unique names, SI units") {
   const rig::sim::JointModel m = rig::sim::load_joint_model("joint-rig");
   std::ostringstream log;
-  const auto s = rig::sim::run_joint(m, rig::sim::joint_settings(m, {}), log, "# test");
+  const auto s = rig::sim::run_joint(m, rig::sim::joint_settings(m, {}), log, rig::io::Provenance{"test", {}});
   REQUIRE(!s.columns.empty());
   CHECK(s.columns[0].name == "t");
   std::set<std::string> names;

@@ -27,7 +27,7 @@ Failed run_failing(const rigfw::LqiGains<double>& g, const std::string& csv, con
   std::ostringstream out;
   Failed f;
   try {
-    rig::sim::run_airsat(m, g, sc, {}, ref, out, "# test");
+    rig::sim::run_airsat(m, g, sc, {}, ref, out, rig::io::Provenance{"test", {}});
   } catch (const rig::Error& e) {
     f.code = e.code();
     f.message = e.message();

@@ -27,7 +27,7 @@ JointModel shipped() { return rig::sim::load_joint_model("joint-rig"); }
 
 JointSummary run(const JointModel& m, JointRunOptions o = {}) {
   std::ostringstream log;
-  return rig::sim::run_joint(m, rig::sim::joint_settings(m, o), log, "# test");
+  return rig::sim::run_joint(m, rig::sim::joint_settings(m, o), log, rig::io::Provenance{"test", {}});
 }
 
 JointSummary run_with_radius(double r_m) {
@@ -99,7 +99,7 @@ TEST_CASE("the log: one row per sample from the release, its columns from the ta
   std::ostringstream out;
   JointRunOptions o;
   o.duration_s = 0.4;
-  const JointSummary s = rig::sim::run_joint(m, rig::sim::joint_settings(m, o), out, "# test");
+  const JointSummary s = rig::sim::run_joint(m, rig::sim::joint_settings(m, o), out, rig::io::Provenance{"test", {}});
   std::istringstream back(out.str());
   const rig::io::Table t = rig::io::read_table(back, "log");
   REQUIRE(t.columns.size() == s.columns.size());

@@ -60,7 +60,7 @@ inline SimResult run_sim(const sim::AirsatModel& m, const rigfw::LqiGains<double
   const sim::Reference ref(reader);
   std::ostringstream out;
   SimResult r;
-  r.summary = sim::run_airsat(m, g, sc, opt, ref, out, "# test");
+  r.summary = sim::run_airsat(m, g, sc, opt, ref, out, rig::io::Provenance{"test", {}});
   std::istringstream back(out.str());
   r.log = io::read_table(back, "run.csv");
   return r;

@@ -112,7 +112,7 @@ TEST_CASE("--max-time: a longer run is refused before anything is written, namin
   const rig::sim::Reference ref(reader);
   std::ostringstream out;
   try {
-    rig::sim::run_airsat(m, rig::test::thesis_gains(), sc, {}, ref, out, "# test");
+    rig::sim::run_airsat(m, rig::test::thesis_gains(), sc, {}, ref, out, rig::io::Provenance{"test", {}});
     FAIL("a 1e12 s hold ran");
   } catch (const rig::Error& e) {
     CHECK(e.code() == rig::Exit::data);

@@ -108,8 +108,6 @@ class CsvWriter {
   void comment(std::string_view text);
   //! All of a reader's comments followed by this program's provenance line.
   void comments(std::span<const std::string> received, const Provenance& provenance);
-  //! The same with the provenance line as text ("# sim-run 0.1.0 ...").
-  void comments(std::span<const std::string> received, std::string_view provenance);
   void header(std::span<const std::string> names);
   void header(std::initializer_list<std::string_view> names);
   void row(std::span<const double> values);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "rig/io/streams.hpp"
 #include "rig/sim/airsat_model.hpp"
 #include "rig/sim/reference.hpp"
 #include "rig/sim/scenario.hpp"
@@ -47,7 +48,7 @@ struct RunSummary {
 //! returns the summary. Too long a run fails before the first byte (65); a run that leaves the
 //! model's envelope or stops being finite fails (1) after its log, up to that tick, is written.
 RunSummary run_airsat(const AirsatModel& model, const rigfw::LqiGains<double>& gains, const Scenario& scenario,
-                      const RunOptions& options, const Reference& reference, std::ostream& out, const std::string& provenance);
+                      const RunOptions& options, const Reference& reference, std::ostream& out, const io::Provenance& provenance);
 
 //! Writes a summary as JSON.
 void write_summary(std::ostream& out, const RunSummary& s);

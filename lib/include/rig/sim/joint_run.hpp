@@ -55,7 +55,7 @@ struct JointSummary {
 JointSettings joint_settings(const JointModel& m, const JointRunOptions& o);
 
 //! Runs the rig, writing the log (its comments: `provenance`) to `out`; returns the summary.
-JointSummary run_joint(const JointModel& m, const JointSettings& settings, std::ostream& out, const std::string& provenance);
+JointSummary run_joint(const JointModel& m, const JointSettings& settings, std::ostream& out, const io::Provenance& provenance);
 
 //! Writes a summary as JSON.
 void write_joint_summary(std::ostream& out, const JointSummary& s);
