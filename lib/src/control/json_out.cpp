@@ -30,12 +30,12 @@ void emit(std::string& out, const OrderedJson& j, int indent) {
       return;
     }
     out += "[ ";
-    for (std::size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + j[i].dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
+    for (std::size_t i = 0; i < j.size(); ++i) out += (i ? ", " : "") + j[i].dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
     out += " ]";
     return;
   }
   if (is_flat(j) || j.empty()) {
-    out += j.dump(-1, ' ', false, nlohmann::detail::error_handler_t::replace);
+    out += j.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
     return;
   }
   if (j.is_array()) {

@@ -1,16 +1,16 @@
-// Shortest round-trip text of a double, fast. The digits come from fmt's Dragonbox (the same
-// call fmt::format("{}") makes, so they are the same digits); the layout follows fmt's general
+// Shortest round-trip text of a double, fast. The digits come from std::to_chars in scientific
+// form (the shortest digits that read back to the same double, the nearest to it where several
+// are as short: what fmt's Dragonbox gives fmt::format("{}")); the layout follows fmt's general
 // format: fixed notation for decimal exponents in [-4, 16), else d.ddde+XX. What this adds to
 // fmt's own writer is speed in the tables' hot loop: digits are written eight at a time with
 // 32-bit arithmetic and a two-digit table, and there is no format-spec machinery to consult.
 // tests/unit/io/number_text_test.cpp holds it to fmt::format("{}") on millions of values.
 #include "rig/io/number_text.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-
-#include <fmt/format.h>
 
 namespace rig::io {
 
@@ -66,6 +66,34 @@ void write_digits(char* p, std::uint64_t n, int size) {
   }
 }
 
+// the shortest round-trip digits of a positive finite v: significand * 10^exponent
+struct Decimal {
+  std::uint64_t significand;
+  int exponent;
+};
+
+Decimal shortest_decimal(double v) {
+  // "d.ddde-XX": at most 17 digits, a point, 'e', a sign and three exponent digits
+  char text[32];
+  const auto res = std::to_chars(text, text + sizeof text, v, std::chars_format::scientific);
+  Decimal d{0, 0};
+  int digits_after_point = 0;
+  bool after_point = false;
+  const char* p = text;
+  for (; p < res.ptr && *p != 'e'; ++p) {
+    if (*p == '.') {
+      after_point = true;
+      continue;
+    }
+    d.significand = d.significand * 10 + static_cast<std::uint64_t>(*p - '0');
+    if (after_point) ++digits_after_point;
+  }
+  int e = 0;
+  std::from_chars(p + (p[1] == '+' ? 2 : 1), res.ptr, e);
+  d.exponent = e - digits_after_point;
+  return d;
+}
+
 } // namespace
 
 char* write_shortest(char* out, double value) noexcept {
@@ -90,7 +118,7 @@ char* write_shortest(char* out, double value) noexcept {
     write_digits(out, n, size);
     return out + size;
   }
-  const auto dec = fmt::detail::dragonbox::to_decimal(value);
+  const Decimal dec = shortest_decimal(value);
   const std::uint64_t significand = dec.significand;
   const int size = count_digits(significand);
   const int exp10 = dec.exponent + size - 1; // of the first digit
