@@ -16,12 +16,13 @@ namespace rig::control {
 namespace {
 
 using io::Document;
-using io::Json;
+using io::Node;
+using io::OrderedJson;
 
 void write(const std::string& output, OrderedJson doc, int precision) {
-  round_numbers(doc, precision);
+  io::round_numbers(doc, precision);
   io::Output out(output);
-  write_document(out.stream(), doc);
+  io::write_json(out.stream(), doc);
   out.commit();
 }
 
@@ -37,22 +38,24 @@ std::string generator(const std::string& provenance) {
 
 int run_riccati(const RiccatiOptions& o, const std::string& provenance, bool discrete) {
   const Document doc = read_input(o.input);
-  io::require_schema(doc, "rig.riccati/1");
-  const Json& j = doc.json;
+  // a bare problem {"A": .., "B": .., "Q": .., "R": ..} may leave the schema out
+  (void)io::accept_schema(doc, {"rig.riccati/1"}, true);
+  const Node j = doc.root();
+  j.keys({"name", "A", "B", "Q", "R", "N"});
   RiccatiProblem p;
-  p.A = io::matrix(doc, io::member(doc, j, "A", ""), "/A");
-  p.B = io::matrix(doc, io::member(doc, j, "B", ""), "/B");
-  p.Q = io::matrix(doc, io::member(doc, j, "Q", ""), "/Q");
-  p.R = io::matrix(doc, io::member(doc, j, "R", ""), "/R");
-  if (j.contains("N")) p.N = io::matrix(doc, j["N"], "/N");
+  p.A = j.at("A").matrix();
+  p.B = j.at("B").matrix();
+  p.Q = j.at("Q").matrix();
+  p.R = j.at("R").matrix();
+  if (const auto N = j.find("N")) p.N = N->matrix();
   const RiccatiSolution s = discrete ? dare(p, Where{doc.name}) : care(p, Where{doc.name});
   OrderedJson out;
   out["schema"] = "rig.riccati-solution/1";
   out["equation"] = discrete ? "dare" : "care";
   out["method"] = s.method;
-  out["X"] = rows_json(s.X);
-  out["K"] = rows_json(without_negligible(s.K));
-  out["poles"] = complex_json(s.poles);
+  out["X"] = io::rows_json(s.X);
+  out["K"] = io::rows_json(without_negligible(s.K));
+  out["poles"] = io::complex_json(s.poles);
   out["residual"] = s.residual;
   out["iterations"] = s.iterations;
   out["refinements"] = s.refinements;
@@ -112,13 +115,16 @@ int run_dare(const RiccatiOptions& o, const std::string& provenance) { return ru
 
 int run_c2d(const C2dOptions& o, const std::string& provenance) {
   const Document doc = read_input(o.input);
-  io::require_schema(doc, "rig.lti/1");
-  const Json& j = doc.json;
-  const Eigen::MatrixXd A = io::matrix(doc, io::member(doc, j, "A", ""), "/A");
-  const Eigen::MatrixXd B = io::matrix(doc, io::member(doc, j, "B", ""), "/B");
+  // a bare model {"A": .., "B": ..} may leave the schema out
+  (void)io::accept_schema(doc, {"rig.lti/1"}, true);
+  const Node j = doc.root();
+  j.keys({"name", "A", "B", "C", "D", "states", "inputs", "outputs", "dt", "discretization", "generator"});
+  const Eigen::MatrixXd A = j.at("A").matrix();
+  const Eigen::MatrixXd B = j.at("B").matrix();
   double dt = 0;
+  const auto dt_member = j.find("dt");
   if (o.dt_s) dt = *o.dt_s;
-  else if (j.contains("dt") && !j["dt"].is_null()) dt = io::number(doc, j["dt"], "/dt");
+  else if (dt_member && !dt_member->is_null()) dt = dt_member->number();
   else fail_usage("c2d: no sample period: give --dt or \"dt\" in the model");
   Discretized z;
   try {
@@ -128,10 +134,11 @@ int run_c2d(const C2dOptions& o, const std::string& provenance) {
   }
   OrderedJson out;
   out["schema"] = "rig.lti/1";
-  out["A"] = rows_json(z.Ad);
-  out["B"] = rows_json(z.Bd);
-  if (j.contains("C")) out["C"] = OrderedJson::parse(j["C"].dump());
-  if (j.contains("D")) out["D"] = OrderedJson::parse(j["D"].dump());
+  out["A"] = io::rows_json(z.Ad);
+  out["B"] = io::rows_json(z.Bd);
+  // C and D as given (they do not change under ZOH)
+  if (const auto C = j.find("C")) out["C"] = OrderedJson(C->json());
+  if (const auto D = j.find("D")) out["D"] = OrderedJson(D->json());
   out["dt"] = dt;
   out["discretization"] = "zoh";
   out["generator"] = generator(provenance);

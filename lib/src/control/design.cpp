@@ -14,30 +14,30 @@ namespace rig::control {
 namespace {
 
 using io::Document;
-using io::Json;
+using io::Node;
 
 // a weight: an array of rows, or an array of numbers for a diagonal
-Eigen::MatrixXd weight(const Document& doc, const Json& v, const std::string& path, Eigen::Index size) {
+Eigen::MatrixXd weight(const Node& v, Eigen::Index size) {
   const auto s = static_cast<int>(size);
-  if (v.is_array() && !v.empty() && v[0].is_number()) {
-    const Eigen::VectorXd d = io::vector(doc, v, path, s);
+  if (v.is_array() && v.size() > 0 && v[0].is_number()) {
+    const Eigen::VectorXd d = v.vector(s);
     return d.asDiagonal();
   }
-  return io::matrix(doc, v, path, s, s);
+  return v.matrix(s, s);
 }
 
 // a weight by Bryson's rule from maxima: diag(1 / max^2)
-Eigen::MatrixXd bryson_part(const Document& doc, const Json& v, const std::string& path, Eigen::Index size) {
-  const Eigen::VectorXd maxima = io::vector(doc, v, path, static_cast<int>(size));
+Eigen::MatrixXd bryson_part(const Node& v, Eigen::Index size) {
+  const Eigen::VectorXd maxima = v.vector(static_cast<int>(size));
   try {
     return bryson(maxima, Eigen::VectorXd::Ones(1)).Q;
   } catch (const Error& err) {
-    fail_data(path + ": " + err.message().substr(err.message().find('[')), Where{doc.name});
+    fail_data(v.path() + ": " + err.message().substr(err.message().find('[')), Where{v.document().name});
   }
 }
 
 // the rows of C for the named outputs (or states) to integrate
-Eigen::MatrixXd selection(const Document& doc, const StateSpace& m, const std::vector<std::string>& names) {
+Eigen::MatrixXd selection(const Node& integrate, const StateSpace& m, const std::vector<std::string>& names) {
   const Eigen::Index n = m.A.rows();
   Eigen::MatrixXd C(static_cast<Eigen::Index>(names.size()), n);
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -49,7 +49,7 @@ Eigen::MatrixXd selection(const Document& doc, const StateSpace& m, const std::v
     } else {
       std::string known;
       for (const auto& o : m.outputs) known += (known.empty() ? "" : ", ") + o;
-      fail_data(fmt::format("/integrate/{}: no output or state named \"{}\" (outputs: {})", i, names[i], known), Where{doc.name});
+      integrate[i].fail(fmt::format("no output or state named \"{}\" (outputs: {})", names[i], known));
     }
   }
   return C;
@@ -57,51 +57,48 @@ Eigen::MatrixXd selection(const Document& doc, const StateSpace& m, const std::v
 
 // weights, integrated outputs and time domain of a design on a known plant
 void read_options(const Document& doc, Design& d) {
-  const Json& j = doc.json;
+  const Node root = doc.root();
+  root.keys({"name", "plant", "integrate", "weights", "dt", "discretization", "integral_scale"});
   const StateSpace& m = d.plant.model;
   d.integrated.clear();
-  if (j.contains("integrate")) {
-    if (!j["integrate"].is_array()) fail_data("/integrate: expected an array of output names", Where{doc.name});
-    for (const auto& v : j["integrate"]) {
-      if (!v.is_string()) fail_data("/integrate: expected output names (strings)", Where{doc.name});
-      d.integrated.push_back(v.get<std::string>());
-    }
+  if (const auto integrate = root.find("integrate")) {
+    d.integrated = integrate->strings();
+    d.C_integrated = selection(*integrate, m, d.integrated);
+  } else {
+    d.C_integrated = Eigen::MatrixXd(0, m.A.rows());
   }
-  d.C_integrated = selection(doc, m, d.integrated);
   const Eigen::Index n = m.A.rows() + static_cast<Eigen::Index>(d.integrated.size());
   const Eigen::Index nu = m.B.cols();
-  const Json& w = io::member(doc, j, "weights", "");
-  if (w.contains("bryson")) {
-    const Json& b = w["bryson"];
-    const Eigen::VectorXd e = io::vector(doc, io::member(doc, b, "max_errors", "/weights/bryson"), "/weights/bryson/max_errors",
-                                         static_cast<int>(n));
-    const Eigen::VectorXd u = io::vector(doc, io::member(doc, b, "max_inputs", "/weights/bryson"), "/weights/bryson/max_inputs",
-                                         static_cast<int>(nu));
+  const Node w = root.at("weights");
+  w.keys({"Q", "R", "N", "Q_max", "R_max", "bryson"});
+  if (const auto b = w.find("bryson")) {
+    b->keys({"max_errors", "max_inputs"});
+    const Eigen::VectorXd e = b->at("max_errors").vector(static_cast<int>(n));
+    const Eigen::VectorXd u = b->at("max_inputs").vector(static_cast<int>(nu));
     try {
       const Weights bw = bryson(e, u);
       d.Q = bw.Q;
       d.R = bw.R;
     } catch (const Error& err) {
-      fail_data("/weights/bryson/" + err.message(), Where{doc.name});
+      fail_data(b->path() + "/" + err.message(), Where{doc.name});
     }
   } else {
-    d.Q = w.contains("Q_max") ? bryson_part(doc, w["Q_max"], "/weights/Q_max", n)
-                              : weight(doc, io::member(doc, w, "Q", "/weights"), "/weights/Q", n);
-    d.R = w.contains("R_max") ? bryson_part(doc, w["R_max"], "/weights/R_max", nu)
-                              : weight(doc, io::member(doc, w, "R", "/weights"), "/weights/R", nu);
+    const auto Q_max = w.find("Q_max"), R_max = w.find("R_max");
+    d.Q = Q_max ? bryson_part(*Q_max, n) : weight(w.at("Q"), n);
+    d.R = R_max ? bryson_part(*R_max, nu) : weight(w.at("R"), nu);
   }
-  d.N = w.contains("N") ? io::matrix(doc, w["N"], "/weights/N", static_cast<int>(n), static_cast<int>(nu))
-                        : Eigen::MatrixXd::Zero(n, nu);
+  const auto N = w.find("N");
+  d.N = N ? N->matrix(static_cast<int>(n), static_cast<int>(nu)) : Eigen::MatrixXd::Zero(n, nu);
   d.dt_s.reset();
-  if (j.contains("dt") && !j["dt"].is_null()) {
-    const double dt = io::number(doc, j["dt"], "/dt");
-    if (!(dt > 0)) fail_data(fmt::format("/dt is {}: expected a positive sample period in seconds, or null", dt), Where{doc.name});
-    d.dt_s = dt;
+  if (const auto dt = root.find("dt"); dt && !dt->is_null()) {
+    const double v = dt->number();
+    if (!(v > 0)) fail_data(fmt::format("/dt is {}: expected a positive sample period in seconds, or null", v), Where{doc.name});
+    d.dt_s = v;
   }
-  d.discretization = j.value("discretization", std::string("zoh"));
+  d.discretization = root.optional<std::string>("discretization", "zoh");
   if (d.discretization != "zoh" && d.discretization != "lqrd")
     fail_data(fmt::format("/discretization is \"{}\": expected \"zoh\" or \"lqrd\"", d.discretization), Where{doc.name});
-  d.integral_scale = j.contains("integral_scale") ? io::number(doc, j["integral_scale"], "/integral_scale") : 1.0;
+  d.integral_scale = root.optional("integral_scale", 1.0);
   if (!(d.integral_scale > 0))
     fail_data(fmt::format("/integral_scale is {}: expected a number > 0", d.integral_scale), Where{doc.name});
   d.source = doc.name;
@@ -112,7 +109,7 @@ void read_options(const Document& doc, Design& d) {
 Design read_design(const Document& doc) {
   io::require_schema(doc, "rig.design/1");
   Design d;
-  d.plant = plant_from_json(doc, io::member(doc, doc.json, "plant", ""), "/plant");
+  d.plant = plant_from_json(doc.root().at("plant"));
   read_options(doc, d);
   return d;
 }

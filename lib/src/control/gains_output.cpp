@@ -1,5 +1,5 @@
-// The gains as a rig.gains/1 document and as a C header for the boards. Both write the gain
-// matrices through without_negligible(), so a decoupled plant's exact zeros print as 0.
+// The gains as a C header for the boards (the rig.gains/1 document is gains_file.cpp's). Both
+// write the gain matrices through without_negligible(), so a decoupled plant's exact zeros print as 0.
 #include <cmath>
 #include <vector>
 
@@ -41,33 +41,6 @@ Eigen::MatrixXd without_negligible(const Eigen::MatrixXd& K) {
   for (Eigen::Index i = 0; i < out.size(); ++i)
     if (std::abs(out(i)) < negligible_gain * largest) out(i) = 0.0;
   return out;
-}
-
-OrderedJson gains_json(const Gains& g, const std::string& generator) {
-  OrderedJson j;
-  j["schema"] = "rig.gains/1";
-  j["plant"] = g.plant;
-  j["method"] = g.method;
-  j["solver"] = g.solution.method;
-  j["dt"] = g.dt_s ? OrderedJson(*g.dt_s) : OrderedJson(nullptr);
-  j["states"] = g.states;
-  j["inputs"] = g.inputs;
-  j["integrated"] = g.integrated;
-  j["K"] = rows_json(without_negligible(g.solution.K));
-  j["K_state"] = rows_json(without_negligible(g.K_state));
-  j["K_integral"] = rows_json(without_negligible(g.K_integral));
-  j["integral_scale"] = g.integral_scale;
-  j["X"] = rows_json(g.solution.X);
-  j["poles"] = complex_json(g.solution.poles);
-  j["residual"] = g.solution.residual;
-  j["iterations"] = g.solution.iterations;
-  j["refinements"] = g.solution.refinements;
-  j["A"] = rows_json(g.A);
-  j["B"] = rows_json(g.B);
-  j["Q"] = rows_json(g.Q);
-  j["R"] = rows_json(g.R);
-  j["generator"] = generator;
-  return j;
 }
 
 std::string gains_header(const Gains& g, const HeaderOptions& o) {

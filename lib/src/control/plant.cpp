@@ -3,82 +3,71 @@
 
 #include "rig/control/plant.hpp"
 #include "rig/io/cli.hpp"
+#include "rig/io/json.hpp"
 
 namespace rig::control {
 
 namespace {
 
 using io::Document;
-using io::Json;
+using io::Node;
 
-std::vector<std::string> names(const Document& doc, const Json& obj, const char* key, Eigen::Index count, const char* prefix,
-                               const std::string& path) {
+// names of states, inputs or outputs: the member `key`, or prefix0, prefix1, ...
+std::vector<std::string> names(const Node& obj, const char* key, Eigen::Index count, const char* prefix) {
+  if (const auto v = obj.find(key)) return v->strings(static_cast<int>(count));
   std::vector<std::string> out;
-  const auto it = obj.find(key);
-  if (it == obj.end()) {
-    for (Eigen::Index i = 0; i < count; ++i) out.push_back(fmt::format("{}{}", prefix, i));
-    return out;
-  }
-  if (!it->is_array() || static_cast<Eigen::Index>(it->size()) != count)
-    fail_data(fmt::format("{}/{}: expected an array of {} names", path, key, count), Where{doc.name});
-  for (const auto& v : *it) {
-    if (!v.is_string()) fail_data(fmt::format("{}/{}: expected names (strings)", path, key), Where{doc.name});
-    out.push_back(v.get<std::string>());
-  }
+  for (Eigen::Index i = 0; i < count; ++i) out.push_back(fmt::format("{}{}", prefix, i));
   return out;
 }
 
-double positive(const Document& doc, const Json& obj, const char* key, const std::string& path) {
-  const double v = io::number(doc, io::member(doc, obj, key, path), path + "/" + key);
-  if (!(v > 0)) fail_data(fmt::format("{}/{} is {}: expected a positive number", path, key, v), Where{doc.name});
-  return v;
-}
-
-double non_negative(const Document& doc, const Json& obj, const char* key, const std::string& path) {
-  const double v = io::number(doc, io::member(doc, obj, key, path), path + "/" + key);
-  if (v < 0) fail_data(fmt::format("{}/{} is {}: expected a number >= 0", path, key, v), Where{doc.name});
-  return v;
-}
-
 // a plant written as matrices: A, B, optional C (default: all states), D ignored
-StateSpace matrices(const Document& doc, const Json& obj, const std::string& path) {
+StateSpace matrices(const Node& obj) {
+  obj.keys({"name", "A", "B", "C", "D", "states", "inputs", "outputs"});
   StateSpace s;
-  s.A = io::matrix(doc, io::member(doc, obj, "A", path), path + "/A");
+  const Node A = obj.at("A");
+  s.A = A.matrix();
   if (s.A.rows() != s.A.cols())
-    fail_data(fmt::format("{}/A is {} x {}: expected a square matrix", path, s.A.rows(), s.A.cols()), Where{doc.name});
+    fail_data(fmt::format("{} is {} x {}: expected a square matrix", A.path(), s.A.rows(), s.A.cols()), Where{A.document().name});
   const auto n = static_cast<int>(s.A.rows());
-  s.B = io::matrix(doc, io::member(doc, obj, "B", path), path + "/B");
+  const Node B = obj.at("B");
+  s.B = B.matrix();
   if (s.B.rows() != n)
-    fail_data(fmt::format("{}/B is {} x {}: expected {} rows (the rows of A)", path, s.B.rows(), s.B.cols(), n), Where{doc.name});
-  s.C = obj.contains("C") ? io::matrix(doc, obj["C"], path + "/C", -1, n) : Eigen::MatrixXd::Identity(n, n);
+    fail_data(fmt::format("{} is {} x {}: expected {} rows (the rows of A)", B.path(), s.B.rows(), s.B.cols(), n), Where{B.document().name});
+  const auto C = obj.find("C");
+  s.C = C ? C->matrix(-1, n) : Eigen::MatrixXd::Identity(n, n);
   s.D = Eigen::MatrixXd::Zero(s.C.rows(), s.B.cols());
-  s.states = names(doc, obj, "states", n, "x", path);
-  s.inputs = names(doc, obj, "inputs", s.B.cols(), "u", path);
-  s.outputs = obj.contains("C") ? names(doc, obj, "outputs", s.C.rows(), "y", path) : s.states;
+  s.states = names(obj, "states", n, "x");
+  s.inputs = names(obj, "inputs", s.B.cols(), "u");
+  s.outputs = C ? names(obj, "outputs", s.C.rows(), "y") : s.states;
   return s;
 }
 
 Plant from_model(const Document& doc) {
-  const Json& j = doc.json;
-  if (!j.is_object()) fail_data("expected a plant model (a JSON object)", Where{doc.name});
-  const std::string schema = j.value("schema", std::string());
-  const std::string name = j.value("name", std::string());
+  if (!doc.json.is_object()) fail_data("expected a plant model (a JSON object)", Where{doc.name});
+  const Node root = doc.root();
+  const std::string schema = root.optional<std::string>("schema", "");
+  const std::string name = root.optional<std::string>("name", "");
   Plant p;
   p.name = name.empty() ? "plant" : name;
-  if (j.contains("limits")) p.limits = j["limits"];
-  if (schema == "rig.model/1" && name == "airsat") {
-    const Json& body = io::member(doc, j, "body", "");
-    p.model = airsat_model(positive(doc, body, "mass_kg", "/body"), positive(doc, body, "inertia_kgm2", "/body"));
-  } else if (schema == "rig.model/1" && name == "joint") {
-    const Json& motor = io::member(doc, j, "motor", "");
-    const Json& joint = io::member(doc, j, "joint", "");
-    p.model = joint_model({positive(doc, motor, "R_ohm", "/motor"), positive(doc, motor, "k_Nm_per_sqrtW", "/motor"),
-                           non_negative(doc, motor, "Bv_Nms", "/motor"), positive(doc, joint, "K_Nm_per_rad", "/joint"),
-                           non_negative(doc, joint, "B_Nms_per_rad", "/joint"), positive(doc, joint, "J_kgm2", "/joint")});
-  } else if (schema == "rig.lti/1" || j.contains("A")) {
-    p.model = matrices(doc, j, "");
+  // the former rig.model/1 is unambiguous by its name
+  if (schema == "rig.airsat-model/1" || (schema == "rig.model/1" && name == "airsat")) {
+    // the plant is the body; the other sections are the simulator's (sim::load_airsat_model)
+    const AirsatBody body = read_airsat_body(root.at("body"));
+    p.model = airsat_model(body.mass_kg, body.inertia_kgm2);
+  } else if (schema == "rig.joint-model/1" || (schema == "rig.model/1" && name == "joint")) {
+    root.keys({"name", "motor", "joint"});
+    const Node motor = root.at("motor");
+    const Node joint = root.at("joint");
+    motor.keys({"R_ohm", "k_Nm_per_sqrtW", "Tq_Nm", "Bv_Nms"});
+    joint.keys({"K_Nm_per_rad", "B_Nms_per_rad", "J_kgm2"});
+    p.model = joint_model({motor.at("R_ohm").positive(), motor.at("k_Nm_per_sqrtW").positive(), motor.at("Bv_Nms").non_negative(),
+                           joint.at("K_Nm_per_rad").positive(), joint.at("B_Nms_per_rad").non_negative(),
+                           joint.at("J_kgm2").positive()});
+  } else if (schema == "rig.lti/1" || (schema.empty() && root.has("A"))) {
+    p.model = matrices(root);
   } else {
-    fail_data(fmt::format("not a plant: expected a rig.model/1 named airsat or joint, or A, B, C matrices (schema {}, name {})",
+    fail_data(fmt::format("not a plant: expected a rig.airsat-model/1, a rig.joint-model/1 or a rig.lti/1 with A, B, C "
+                          "matrices (schema {}, name {})",
                           schema.empty() ? "none" : schema, name.empty() ? "none" : name),
               Where{doc.name});
   }
@@ -145,13 +134,17 @@ Plant load_plant(const std::string& name_or_path) {
   return from_model(io::load_json(path.string()));
 }
 
-Plant plant_from_json(const Document& doc, const Json& value, const std::string& path) {
-  if (value.is_string()) return load_plant(value.get<std::string>());
-  if (!value.is_object())
-    fail_data(fmt::format("{}: expected a plant name (\"airsat\") or an object with A, B, C", path), Where{doc.name});
+AirsatBody read_airsat_body(const Node& body) {
+  body.keys({"mass_kg", "inertia_kgm2", "frame_x_m", "frame_y_m"});
+  return {body.at("mass_kg").positive(), body.at("inertia_kgm2").positive()};
+}
+
+Plant plant_from_json(const Node& value) {
+  if (value.is_string()) return load_plant(value.string());
+  if (!value.is_object()) value.fail("expected a plant name (\"airsat\") or an object with A, B, C");
   Plant p;
-  p.name = value.value("name", std::string("plant"));
-  p.model = matrices(doc, value, path);
+  p.name = value.optional<std::string>("name", "plant");
+  p.model = matrices(value);
   return p;
 }
 

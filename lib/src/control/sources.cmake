@@ -13,5 +13,5 @@ target_sources(rig PRIVATE
   src/control/plant.cpp
   src/control/design.cpp
   src/control/gains_output.cpp
-  src/control/json_out.cpp
+  src/control/gains_file.cpp
   src/control/commands.cpp)

@@ -7,6 +7,8 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "rig/io/error.hpp"
+
 namespace rig::kin {
 
 namespace {

@@ -1,4 +1,5 @@
-// Reading share/rig/airsat.json: every value named by its JSON path in errors.
+// Reading share/rig/airsat.json (rig.airsat-model/1): every section's keys checked, every value
+// named by its JSON path in errors.
 #include "rig/sim/airsat_model.hpp"
 
 #include <cmath>
@@ -6,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "rig/control/plant.hpp"
 #include "rig/io/cli.hpp"
 #include "rig/io/json.hpp"
 
@@ -13,99 +15,107 @@ namespace rig::sim {
 
 namespace {
 
-struct Reader {
-  const io::Document& doc;
-  double get(const char* section, const char* key, double lo, double hi) const {
-    const std::string path = fmt::format("/{}", section);
-    const auto& obj = io::member(doc, doc.json, section, "");
-    const auto& v = io::member(doc, obj, key, path);
-    const std::string vpath = fmt::format("/{}/{}", section, key);
-    const double x = io::number(doc, v, vpath);
-    if (!(x >= lo && x <= hi)) fail_data(fmt::format("{} is {}: expected a value in [{}, {}]", vpath, x, lo, hi), Where{doc.name});
-    return x;
-  }
-  bool flag(const char* section, const char* key) const {
-    const auto& obj = io::member(doc, doc.json, section, "");
-    const auto& v = io::member(doc, obj, key, fmt::format("/{}", section));
-    if (!v.is_boolean()) fail_data(fmt::format("/{}/{}: expected true or false", section, key), Where{doc.name});
-    return v.get<bool>();
-  }
-};
+// a section of the model, its keys checked
+io::Node section(const io::Node& root, std::string_view name, std::initializer_list<std::string_view> keys) {
+  io::Node s = root.at(name);
+  s.keys(keys);
+  return s;
+}
 
 } // namespace
 
 AirsatModel load_airsat_model(const std::string& name_or_path) {
   const io::Document doc = io::load_json(io::find_model(name_or_path).string());
-  io::require_schema(doc, "rig.model/1");
-  const Reader r{doc};
+  (void)io::accept_schema(doc, {"rig.airsat-model/1", "rig.model/1"});
+  const io::Node root = doc.root();
+  root.keys({"name", "body", "limits", "thruster", "valve", "gas", "feet", "wheel", "motor", "driver", "board", "envelope", "imu", "tracker"});
   const double inf = HUGE_VAL;
   AirsatModel m;
-  m.mass_kg = r.get("body", "mass_kg", 1e-6, inf);
-  m.inertia_kgm2 = r.get("body", "inertia_kgm2", 1e-9, inf);
-  m.throat_diameter_m = r.get("thruster", "throat_diameter_m", 1e-6, 1);
-  m.nozzles_per_valve = r.get("thruster", "nozzles_per_valve", 0, 16);
-  m.gas_temperature_K = r.get("thruster", "gas_temperature_K", 1, 2000);
-  m.gamma = r.get("thruster", "gamma", 1.0001, 3);
-  m.gas_constant = r.get("thruster", "gas_constant_J_per_kgK", 1, 1e5);
-  m.ambient_pressure_Pa = r.get("thruster", "ambient_pressure_Pa", 0, 1e7);
-  m.pwm_period_s = r.get("valve", "pwm_period_s", 1e-5, 10);
-  m.valve_min_duty = r.get("valve", "min_duty", 0, 1);
-  m.valve_max_duty = r.get("valve", "max_duty", m.valve_min_duty, 1);
-  m.valve_filter_tau_s = r.get("valve", "filter_time_constant_s", 0, 100);
-  m.pwm_counts = r.get("valve", "pwm_counts", 1, 1e9);
-  m.tank_volume_m3 = r.get("gas", "tank_volume_m3", 1e-9, 10);
-  m.tank_pressure_Pa = r.get("gas", "tank_pressure_Pa", 0, 1e9);
-  m.thruster_regulator_Pa = r.get("gas", "thruster_regulator_Pa", 0, 1e8);
-  m.bearing_regulator_Pa = r.get("gas", "bearing_regulator_Pa", 0, 1e8);
-  const double bearings = r.get("gas", "bearings", 1, 100);
+  // the body is the plant's too (control::read_airsat_body)
+  const control::AirsatBody body = control::read_airsat_body(root.at("body"));
+  m.mass_kg = body.mass_kg;
+  m.inertia_kgm2 = body.inertia_kgm2;
+  // the thesis's actuator limits, for people and for Bryson's rule in airsat-lqi.json
+  section(root, "limits", {"force_max_N", "torque_max_Nm"});
+  const io::Node thruster = section(root, "thruster", {"throat_diameter_m", "nozzles_per_valve", "gas_temperature_K", "gamma", "gas_constant_J_per_kgK", "ambient_pressure_Pa"});
+  const io::Node valve = section(root, "valve", {"pwm_period_s", "min_duty", "max_duty", "filter_time_constant_s", "pwm_counts"});
+  const io::Node gas = section(root, "gas", {"tank_volume_m3", "tank_pressure_Pa", "thruster_regulator_Pa", "bearing_regulator_Pa", "bearings",
+                                             "bearing_flow_l_per_min_anr", "bearing_load_N", "bearing_reference_gauge_Pa", "anr_density_kg_per_m3"});
+  const io::Node feet = section(root, "feet", {"friction_coefficient", "radius_m"});
+  const io::Node wheel = section(root, "wheel", {"disk_diameter_m", "disk_thickness_m", "density_kg_per_m3", "disk_inertia_kgm2"});
+  const io::Node motor = section(root, "motor", {"torque_constant_Nm_per_A", "voltage_constant_V_per_rad_s", "resistance_ohm", "inductance_H",
+                                                 "rotor_inertia_kgm2", "friction_Nm_per_rad_s", "nominal_torque_Nm", "supply_V"});
+  const io::Node driver = section(root, "driver", {"input_full_scale_V", "speed_full_scale_rad_s", "min_command_V", "min_speed_rad_s",
+                                                   "speed_gain_V_per_rad_s", "current_limit_A", "min_speed_keeps_direction"});
+  const io::Node board = section(root, "board", {"control_period_s", "countdown_s", "wheel_accel_max_rad_s2", "duty_max", "cutoff_torque_Nm",
+                                                 "cutoff_omega_error_rad_s", "mahony_kp", "mahony_ki", "wheel_integrates_ramped_speed"});
+  const io::Node envelope = section(root, "envelope", {"position_error_m", "speed_m_s", "omega_rad_s", "wheel_speed_rad_s"});
+  const io::Node imu = section(root, "imu", {"gyro_noise_rad_s_per_sqrt_Hz", "gyro_bias_rad_s", "accel_noise_m_s2_per_sqrt_Hz", "accel_bias_m_s2", "gravity_m_s2"});
+  const io::Node tracker = section(root, "tracker", {"position_noise_m", "heading_noise_rad", "velocity_noise_m_s", "omega_noise_rad_s", "latency_s"});
+  m.throat_diameter_m = thruster.at("throat_diameter_m").in_range(1e-6, 1);
+  m.nozzles_per_valve = thruster.at("nozzles_per_valve").in_range(0, 16);
+  m.gas_temperature_K = thruster.at("gas_temperature_K").in_range(1, 2000);
+  m.gamma = thruster.at("gamma").in_range(1.0001, 3);
+  m.gas_constant = thruster.at("gas_constant_J_per_kgK").in_range(1, 1e5);
+  m.ambient_pressure_Pa = thruster.at("ambient_pressure_Pa").in_range(0, 1e7);
+  m.pwm_period_s = valve.at("pwm_period_s").in_range(1e-5, 10);
+  m.valve_min_duty = valve.at("min_duty").in_range(0, 1);
+  m.valve_max_duty = valve.at("max_duty").in_range(m.valve_min_duty, 1);
+  m.valve_filter_tau_s = valve.at("filter_time_constant_s").in_range(0, 100);
+  m.pwm_counts = valve.at("pwm_counts").in_range(1, 1e9);
+  m.tank_volume_m3 = gas.at("tank_volume_m3").in_range(1e-9, 10);
+  m.tank_pressure_Pa = gas.at("tank_pressure_Pa").in_range(0, 1e9);
+  m.thruster_regulator_Pa = gas.at("thruster_regulator_Pa").in_range(0, 1e8);
+  m.bearing_regulator_Pa = gas.at("bearing_regulator_Pa").in_range(0, 1e8);
+  const double bearings = gas.at("bearings").in_range(1, 100);
   m.bearings = bearings;
-  m.bearing_load_N = r.get("gas", "bearing_load_N", 1e-9, inf);
-  m.bearing_reference_gauge_Pa = r.get("gas", "bearing_reference_gauge_Pa", 1, 1e8);
-  m.foot_friction = r.get("feet", "friction_coefficient", 0, 10);
-  m.foot_radius_m = r.get("feet", "radius_m", 0, 10);
-  const double flow_l_min = r.get("gas", "bearing_flow_l_per_min_anr", 0, 1e4);
-  const double rho_anr = r.get("gas", "anr_density_kg_per_m3", 0, 100);
+  m.bearing_load_N = gas.at("bearing_load_N").in_range(1e-9, inf);
+  m.bearing_reference_gauge_Pa = gas.at("bearing_reference_gauge_Pa").in_range(1, 1e8);
+  m.foot_friction = feet.at("friction_coefficient").in_range(0, 10);
+  m.foot_radius_m = feet.at("radius_m").in_range(0, 10);
+  const double flow_l_min = gas.at("bearing_flow_l_per_min_anr").in_range(0, 1e4);
+  const double rho_anr = gas.at("anr_density_kg_per_m3").in_range(0, 100);
   // l/min ANR to kg/s
   m.bearing_flow_kg_s = bearings * flow_l_min * 1e-3 / 60.0 * rho_anr;
-  m.disk_inertia_kgm2 = r.get("wheel", "disk_inertia_kgm2", 1e-12, inf);
-  m.kc_Nm_per_A = r.get("motor", "torque_constant_Nm_per_A", 1e-9, inf);
-  m.ke_V_per_rad_s = r.get("motor", "voltage_constant_V_per_rad_s", 1e-9, inf);
-  m.resistance_ohm = r.get("motor", "resistance_ohm", 1e-9, inf);
-  m.inductance_H = r.get("motor", "inductance_H", 1e-12, inf);
-  m.rotor_inertia_kgm2 = r.get("motor", "rotor_inertia_kgm2", 0, inf);
-  m.friction_Nm_per_rad_s = r.get("motor", "friction_Nm_per_rad_s", 0, inf);
-  m.nominal_torque_Nm = r.get("motor", "nominal_torque_Nm", 0, inf);
-  m.supply_V = r.get("motor", "supply_V", 0, 1e4);
-  m.driver_input_full_scale_V = r.get("driver", "input_full_scale_V", 1e-6, 1e3);
-  m.driver_speed_full_scale_rad_s = r.get("driver", "speed_full_scale_rad_s", 1e-6, inf);
-  m.driver_min_command_V = r.get("driver", "min_command_V", 0, m.driver_input_full_scale_V);
-  m.driver_min_speed_rad_s = r.get("driver", "min_speed_rad_s", 0, m.driver_speed_full_scale_rad_s);
-  m.driver_speed_gain_V_per_rad_s = r.get("driver", "speed_gain_V_per_rad_s", 0, inf);
-  m.driver_current_limit_A = r.get("driver", "current_limit_A", 1e-9, inf);
-  m.driver_min_speed_keeps_direction = r.flag("driver", "min_speed_keeps_direction");
-  m.control_period_s = r.get("board", "control_period_s", 1e-5, 10);
-  m.countdown_s = r.get("board", "countdown_s", 0, 3600);
-  m.wheel_accel_max_rad_s2 = r.get("board", "wheel_accel_max_rad_s2", 0, inf);
-  m.motor_duty_max = r.get("board", "duty_max", 0, 1);
-  m.cutoff_torque_Nm = r.get("board", "cutoff_torque_Nm", 0, inf);
-  m.cutoff_omega_error_rad_s = r.get("board", "cutoff_omega_error_rad_s", 0, inf);
-  m.mahony_kp = r.get("board", "mahony_kp", 0, 1e4);
-  m.mahony_ki = r.get("board", "mahony_ki", 0, 1e4);
-  m.wheel_integrates_ramped = r.flag("board", "wheel_integrates_ramped_speed");
-  m.gyro_noise_density = r.get("imu", "gyro_noise_rad_s_per_sqrt_Hz", 0, 10);
-  m.gyro_bias_rad_s = r.get("imu", "gyro_bias_rad_s", -10, 10);
-  m.accel_noise_density = r.get("imu", "accel_noise_m_s2_per_sqrt_Hz", 0, 100);
-  m.accel_bias_m_s2 = r.get("imu", "accel_bias_m_s2", -100, 100);
-  m.gravity_m_s2 = r.get("imu", "gravity_m_s2", 0, 100);
-  m.envelope_position_error_m = r.get("envelope", "position_error_m", 1e-9, 1e6);
-  m.envelope_speed_m_s = r.get("envelope", "speed_m_s", 1e-9, 1e6);
-  m.envelope_omega_rad_s = r.get("envelope", "omega_rad_s", 1e-9, 1e6);
-  m.envelope_wheel_speed_rad_s = r.get("envelope", "wheel_speed_rad_s", 1e-9, 1e9);
-  m.tracker_position_noise_m = r.get("tracker", "position_noise_m", 0, 10);
-  m.tracker_heading_noise_rad = r.get("tracker", "heading_noise_rad", 0, 10);
-  m.tracker_velocity_noise_m_s = r.get("tracker", "velocity_noise_m_s", 0, 10);
-  m.tracker_omega_noise_rad_s = r.get("tracker", "omega_noise_rad_s", 0, 10);
-  m.tracker_latency_s = r.get("tracker", "latency_s", 0, 10);
+  m.disk_inertia_kgm2 = wheel.at("disk_inertia_kgm2").in_range(1e-12, inf);
+  m.kc_Nm_per_A = motor.at("torque_constant_Nm_per_A").in_range(1e-9, inf);
+  m.ke_V_per_rad_s = motor.at("voltage_constant_V_per_rad_s").in_range(1e-9, inf);
+  m.resistance_ohm = motor.at("resistance_ohm").in_range(1e-9, inf);
+  m.inductance_H = motor.at("inductance_H").in_range(1e-12, inf);
+  m.rotor_inertia_kgm2 = motor.at("rotor_inertia_kgm2").in_range(0, inf);
+  m.friction_Nm_per_rad_s = motor.at("friction_Nm_per_rad_s").in_range(0, inf);
+  m.nominal_torque_Nm = motor.at("nominal_torque_Nm").in_range(0, inf);
+  m.supply_V = motor.at("supply_V").in_range(0, 1e4);
+  m.driver_input_full_scale_V = driver.at("input_full_scale_V").in_range(1e-6, 1e3);
+  m.driver_speed_full_scale_rad_s = driver.at("speed_full_scale_rad_s").in_range(1e-6, inf);
+  m.driver_min_command_V = driver.at("min_command_V").in_range(0, m.driver_input_full_scale_V);
+  m.driver_min_speed_rad_s = driver.at("min_speed_rad_s").in_range(0, m.driver_speed_full_scale_rad_s);
+  m.driver_speed_gain_V_per_rad_s = driver.at("speed_gain_V_per_rad_s").in_range(0, inf);
+  m.driver_current_limit_A = driver.at("current_limit_A").in_range(1e-9, inf);
+  m.driver_min_speed_keeps_direction = driver.at("min_speed_keeps_direction").boolean();
+  m.control_period_s = board.at("control_period_s").in_range(1e-5, 10);
+  m.countdown_s = board.at("countdown_s").in_range(0, 3600);
+  m.wheel_accel_max_rad_s2 = board.at("wheel_accel_max_rad_s2").in_range(0, inf);
+  m.motor_duty_max = board.at("duty_max").in_range(0, 1);
+  m.cutoff_torque_Nm = board.at("cutoff_torque_Nm").in_range(0, inf);
+  m.cutoff_omega_error_rad_s = board.at("cutoff_omega_error_rad_s").in_range(0, inf);
+  m.mahony_kp = board.at("mahony_kp").in_range(0, 1e4);
+  m.mahony_ki = board.at("mahony_ki").in_range(0, 1e4);
+  m.wheel_integrates_ramped = board.at("wheel_integrates_ramped_speed").boolean();
+  m.gyro_noise_density = imu.at("gyro_noise_rad_s_per_sqrt_Hz").in_range(0, 10);
+  m.gyro_bias_rad_s = imu.at("gyro_bias_rad_s").in_range(-10, 10);
+  m.accel_noise_density = imu.at("accel_noise_m_s2_per_sqrt_Hz").in_range(0, 100);
+  m.accel_bias_m_s2 = imu.at("accel_bias_m_s2").in_range(-100, 100);
+  m.gravity_m_s2 = imu.at("gravity_m_s2").in_range(0, 100);
+  m.envelope_position_error_m = envelope.at("position_error_m").in_range(1e-9, 1e6);
+  m.envelope_speed_m_s = envelope.at("speed_m_s").in_range(1e-9, 1e6);
+  m.envelope_omega_rad_s = envelope.at("omega_rad_s").in_range(1e-9, 1e6);
+  m.envelope_wheel_speed_rad_s = envelope.at("wheel_speed_rad_s").in_range(1e-9, 1e9);
+  m.tracker_position_noise_m = tracker.at("position_noise_m").in_range(0, 10);
+  m.tracker_heading_noise_rad = tracker.at("heading_noise_rad").in_range(0, 10);
+  m.tracker_velocity_noise_m_s = tracker.at("velocity_noise_m_s").in_range(0, 10);
+  m.tracker_omega_noise_rad_s = tracker.at("omega_noise_rad_s").in_range(0, 10);
+  m.tracker_latency_s = tracker.at("latency_s").in_range(0, 10);
   return m;
 }
 

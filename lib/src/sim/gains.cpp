@@ -1,48 +1,49 @@
+// The Airsat board's gains, read through control's rig.gains/1 reader and checked for the board.
 #include "rig/sim/gains.hpp"
 
-#include "rig/control/design.hpp"
-
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 #include <fmt/format.h>
+
+#include "rig/control/design.hpp"
+#include "rig/io/json.hpp"
 
 namespace rig::sim {
 
 namespace {
 
 // a names array must be exactly `want`
-void names(const io::Document& doc, const char* key, std::initializer_list<const char*> want) {
-  const auto& v = io::member(doc, doc.json, key, "");
+void names(const io::Document& doc, const char* key, const std::vector<std::string>& want) {
+  const io::Node v = doc.root().at(key);
+  if (v.is_array() && std::all_of(v.json().begin(), v.json().end(), [](const io::Json& n) { return n.is_string(); }) &&
+      v.strings() == want)
+    return;
   std::string expected = "[";
-  for (const char* w : want) expected += fmt::format("{}\"{}\"", expected.size() > 1 ? ", " : "", w);
+  for (const auto& w : want) expected += fmt::format("{}\"{}\"", expected.size() > 1 ? ", " : "", w);
   expected += "]";
-  bool ok = v.is_array() && v.size() == want.size();
-  if (ok) {
-    std::size_t i = 0;
-    for (const char* w : want) ok = ok && v[i].is_string() && v[i++].get<std::string>() == w;
-  }
-  if (!ok) fail_data(fmt::format("/{} is {}: the airsat board expects {}", key, v.dump(), expected), Where{doc.name});
+  fail_data(fmt::format("/{} is {}: the airsat board expects {}", key, doc.json[key].dump(), expected), Where{doc.name});
 }
 
 } // namespace
 
 rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_period_s) {
+  // the board's names first: a gains file for another plant is told so, not that its K is misshapen
   io::require_schema(doc, "rig.gains/1");
   names(doc, "states", {"x", "y", "theta", "vx", "vy", "omega"});
   names(doc, "inputs", {"Fx", "Fy", "tau"});
   names(doc, "integrated", {"x", "y", "theta"});
+  const control::Gains gains = control::read_gains(doc);
   // a discrete design is only right at the rate it was made for
-  if (const auto it = doc.json.find("dt"); it != doc.json.end() && !it->is_null()) {
-    const double dt = io::number(doc, *it, "/dt");
-    if (std::abs(dt - control_period_s) > 1e-9 * control_period_s)
-      fail_data(fmt::format("/dt is {} s: the gains are discrete for that period but the board runs every {} s", dt, control_period_s), Where{doc.name});
-  }
-  Eigen::MatrixXd ks = io::matrix(doc, io::member(doc, doc.json, "K_state", ""), "/K_state", 3, 6);
-  Eigen::MatrixXd ki = io::matrix(doc, io::member(doc, doc.json, "K_integral", ""), "/K_integral", 3, 3);
+  if (gains.dt_s && std::abs(*gains.dt_s - control_period_s) > 1e-9 * control_period_s)
+    fail_data(fmt::format("/dt is {} s: the gains are discrete for that period but the board runs every {} s", *gains.dt_s,
+                          control_period_s),
+              Where{doc.name});
   // gains files of older versions carry the solver's residue where the plant gives exact zeros
-  ks = control::without_negligible(ks);
-  ki = control::without_negligible(ki);
+  const Eigen::MatrixXd ks = control::without_negligible(gains.K_state);
+  const Eigen::MatrixXd ki = control::without_negligible(gains.K_integral);
   rigfw::LqiGains<double> g;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 6; ++c) g.K_state[r][c] = ks(r, c);

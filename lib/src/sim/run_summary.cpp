@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "rig/io/json.hpp"
+#include "rig/io/json_writer.hpp"
 #include "rig/sim/airsat_run.hpp"
 
 namespace rig::sim {
@@ -33,7 +34,8 @@ void write_summary(std::ostream& out, const RunSummary& s) {
                      {"motor_voltage_limited_steps", s.motor_voltage_limited_steps},
                      {"motor_cutoff_ticks", s.motor_cutoff_ticks}};
   j["final_state"] = s.final_state;
-  io::write_json(out, j);
+  // members in alphabetical order, as the summary has always been written
+  io::write_json(out, io::OrderedJson(j));
 }
 
 } // namespace rig::sim

@@ -1,10 +1,12 @@
-// Reading scenarios: a strict schema, so a misspelt key is an error rather than silently ignored.
+// Reading scenarios: a strict schema, so a misspelt key is an error at its line:col rather than
+// silently ignored.
 #include "rig/sim/scenario.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
+#include <utility>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -16,179 +18,138 @@ namespace rig::sim {
 
 namespace {
 
-using io::Json;
+using io::Node;
 
-struct Parser {
-  const io::Document& doc;
-
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const { fail_data(fmt::format("{}: {}", path, what), Where{doc.name}); }
-
-  // every key of `obj` must be one of `allowed`
-  void keys(const Json& obj, const std::string& path, std::initializer_list<std::string_view> allowed) const {
-    if (!obj.is_object()) fail(path, "expected an object");
-    for (const auto& [k, v] : obj.items()) {
-      bool ok = false;
-      for (auto a : allowed) ok = ok || a == k;
-      if (!ok) {
-        std::string list;
-        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        fail(path, fmt::format("unknown key \"{}\": expected one of {}", k, list));
-      }
-    }
+// a member that must be one of `names`, by index; absent: `fallback`
+template <class E>
+E choice(const Node& obj, std::string_view key, std::initializer_list<std::pair<std::string_view, E>> names, E fallback) {
+  const auto v = obj.find(key);
+  if (!v) return fallback;
+  const std::string text = v->string();
+  std::string list;
+  for (const auto& [name, value] : names) {
+    if (name == text) return value;
+    list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", name);
   }
-  double num(const Json& obj, const std::string& path, const char* key, double def) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) return def;
-    return io::number(doc, *it, path + "/" + key);
-  }
-  bool flag(const Json& obj, const std::string& path, const char* key, bool def) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) return def;
-    if (!it->is_boolean()) fail(path + "/" + key, "expected true or false");
-    return it->get<bool>();
-  }
-  std::string str(const Json& obj, const std::string& path, const char* key, const std::string& def) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) return def;
-    if (!it->is_string()) fail(path + "/" + key, "expected a string");
-    return it->get<std::string>();
-  }
-  std::array<double, 4> four(const Json& obj, const std::string& path, const char* key) const {
-    std::array<double, 4> out{};
-    const auto it = obj.find(key);
-    if (it == obj.end()) return out;
-    const Eigen::VectorXd v = io::vector(doc, *it, path + "/" + key, 4);
-    for (int i = 0; i < 4; ++i) out[static_cast<std::size_t>(i)] = v[i];
-    return out;
-  }
-};
-
-int valve_index(const Parser& p, const std::string& path, const std::string& name) {
-  if (name == "+x") return 0;
-  if (name == "-x") return 1;
-  if (name == "+y") return 2;
-  if (name == "-y") return 3;
-  p.fail(path, fmt::format("valve \"{}\": expected \"+x\", \"-x\", \"+y\" or \"-y\"", name));
+  v->fail(fmt::format("\"{}\": expected {}", text, list));
 }
 
-ScenarioEvent parse_event(const Parser& p, const Json& e, const std::string& path) {
+std::array<double, 4> four(const Node& obj, std::string_view key) {
+  std::array<double, 4> out{};
+  if (const auto v = obj.find(key)) {
+    const Eigen::VectorXd x = v->vector(4);
+    for (int i = 0; i < 4; ++i) out[static_cast<std::size_t>(i)] = x[i];
+  }
+  return out;
+}
+
+ScenarioEvent parse_event(const Node& e) {
+  if (!e.is_object()) e.fail("expected an object");
   ScenarioEvent ev;
-  const std::string type = p.str(e, path, "type", "");
-  ev.t_s = p.num(e, path, "t", 0);
-  if (!(ev.t_s >= 0)) p.fail(path + "/t", "expected a time >= 0");
+  const std::string type = e.optional<std::string>("type", "");
+  ev.t_s = e.optional("t", 0.0);
+  if (!(ev.t_s >= 0)) e.at("t").fail("expected a time >= 0");
   if (type == "force") {
-    p.keys(e, path, {"type", "t", "duration_s", "f_world_N", "note"});
-    const auto it = e.find("f_world_N");
-    if (it == e.end()) p.fail(path, "missing \"f_world_N\": expected [fx, fy] in N");
-    const Eigen::VectorXd f = io::vector(p.doc, *it, path + "/f_world_N", 2);
+    e.keys({"type", "t", "duration_s", "f_world_N"});
+    if (!e.has("f_world_N")) e.fail("missing \"f_world_N\": expected [fx, fy] in N");
+    const Eigen::VectorXd f = e.at("f_world_N").vector(2);
     ev.kind = ScenarioEvent::Kind::force;
     ev.fx_N = f[0];
     ev.fy_N = f[1];
   } else if (type == "torque") {
-    p.keys(e, path, {"type", "t", "duration_s", "torque_Nm", "note"});
+    e.keys({"type", "t", "duration_s", "torque_Nm"});
     ev.kind = ScenarioEvent::Kind::torque;
-    ev.torque_Nm = p.num(e, path, "torque_Nm", 0);
+    ev.torque_Nm = e.optional("torque_Nm", 0.0);
   } else if (type == "random_force") {
-    p.keys(e, path, {"type", "t", "duration_s", "sigma_N", "sigma_Nm", "note"});
+    e.keys({"type", "t", "duration_s", "sigma_N", "sigma_Nm"});
     ev.kind = ScenarioEvent::Kind::random_force;
-    ev.sigma_N = p.num(e, path, "sigma_N", 0);
-    ev.sigma_Nm = p.num(e, path, "sigma_Nm", 0);
-    if (!(ev.sigma_N >= 0 && ev.sigma_Nm >= 0)) p.fail(path, "sigma_N and sigma_Nm must be >= 0");
+    ev.sigma_N = e.optional("sigma_N", 0.0);
+    ev.sigma_Nm = e.optional("sigma_Nm", 0.0);
+    if (!(ev.sigma_N >= 0 && ev.sigma_Nm >= 0)) e.fail("sigma_N and sigma_Nm must be >= 0");
   } else if (type == "valve_fault") {
-    p.keys(e, path, {"type", "t", "valve", "mode", "note"});
+    e.keys({"type", "t", "valve", "mode"});
     ev.kind = ScenarioEvent::Kind::valve_fault;
-    ev.valve = valve_index(p, path + "/valve", p.str(e, path, "valve", ""));
-    const std::string mode = p.str(e, path, "mode", "");
-    if (mode == "stuck_open") ev.fault = ValveFault::stuck_open;
-    else if (mode == "stuck_closed") ev.fault = ValveFault::stuck_closed;
-    else if (mode == "ok") ev.fault = ValveFault::none;
-    else p.fail(path + "/mode", fmt::format("\"{}\": expected \"stuck_open\", \"stuck_closed\" or \"ok\"", mode));
+    ev.valve = choice<int>(e, "valve", {{"+x", 0}, {"-x", 1}, {"+y", 2}, {"-y", 3}}, -1);
+    if (ev.valve < 0) e.fail("missing \"valve\": expected \"+x\", \"-x\", \"+y\" or \"-y\"");
+    if (!e.has("mode")) e.fail("missing \"mode\": expected \"stuck_open\", \"stuck_closed\" or \"ok\"");
+    ev.fault = choice<ValveFault>(e, "mode", {{"stuck_open", ValveFault::stuck_open}, {"stuck_closed", ValveFault::stuck_closed}, {"ok", ValveFault::none}},
+                                  ValveFault::none);
   } else if (type == "command") {
-    p.keys(e, path, {"type", "t", "line", "note"});
+    e.keys({"type", "t", "line"});
     ev.kind = ScenarioEvent::Kind::command;
-    ev.line = p.str(e, path, "line", "");
+    ev.line = e.optional<std::string>("line", "");
   } else {
-    p.fail(path + "/type", fmt::format("\"{}\": expected \"force\", \"torque\", \"random_force\", \"valve_fault\" or \"command\"", type));
+    (e.has("type") ? e.at("type") : e)
+        .fail(fmt::format("\"{}\": expected \"force\", \"torque\", \"random_force\", \"valve_fault\" or \"command\"", type));
   }
-  ev.duration_s = p.num(e, path, "duration_s", ev.duration_s);
-  if (!(ev.duration_s > 0)) p.fail(path + "/duration_s", "expected a duration > 0");
+  ev.duration_s = e.optional("duration_s", ev.duration_s);
+  if (!(ev.duration_s > 0)) e.at("duration_s").fail("expected a duration > 0");
   return ev;
 }
 
 template <class E>
-E sensing(const Parser& p, const Json& obj, const std::string& path, const char* key) {
-  const std::string v = p.str(obj, path, key, "ideal");
-  if (v == "ideal") return E::ideal;
-  if (v == "imu") return E::imu;
-  if (v == "tracker") return E::tracker;
-  p.fail(path + "/" + key, fmt::format("\"{}\": expected \"ideal\", \"imu\" or \"tracker\"", v));
+E sensing(const Node& obj, const char* key) {
+  return choice<E>(obj, key, {{"ideal", E::ideal}, {"imu", E::imu}, {"tracker", E::tracker}}, E::ideal);
 }
 
 Scenario parse(const io::Document& doc) {
   io::require_schema(doc, "rig.scenario/1");
-  const Parser p{doc};
-  const Json& j = doc.json;
-  p.keys(j, "/", {"schema", "name", "note", "initial", "sensing", "board", "surface", "thrusters", "imu", "driver", "start_s", "hold_s", "events"});
+  const Node j = doc.root();
+  j.keys({"name", "initial", "sensing", "board", "surface", "thrusters", "imu", "driver", "start_s", "hold_s", "events"});
   Scenario s;
-  s.name = p.str(j, "", "name", "unnamed");
-  s.start_s = p.num(j, "", "start_s", 0);
-  s.hold_s = p.num(j, "", "hold_s", 0);
-  if (!(s.start_s >= 0) || !(s.hold_s >= 0)) p.fail("/", "start_s and hold_s must be >= 0");
-  if (auto it = j.find("initial"); it != j.end()) {
-    p.keys(*it, "/initial", {"x", "y", "theta", "vx", "vy", "omega", "wheel_rad_s"});
-    s.initial.x = p.num(*it, "/initial", "x", 0);
-    s.initial.y = p.num(*it, "/initial", "y", 0);
-    s.initial.theta = p.num(*it, "/initial", "theta", 0);
-    s.initial.vx = p.num(*it, "/initial", "vx", 0);
-    s.initial.vy = p.num(*it, "/initial", "vy", 0);
-    s.initial.omega = p.num(*it, "/initial", "omega", 0);
-    s.initial.wheel_rad_s = p.num(*it, "/initial", "wheel_rad_s", 0);
+  s.name = j.optional<std::string>("name", "unnamed");
+  s.start_s = j.optional("start_s", 0.0);
+  s.hold_s = j.optional("hold_s", 0.0);
+  if (!(s.start_s >= 0) || !(s.hold_s >= 0)) j.fail("start_s and hold_s must be >= 0");
+  if (const auto it = j.find("initial")) {
+    it->keys({"x", "y", "theta", "vx", "vy", "omega", "wheel_rad_s"});
+    s.initial.x = it->optional("x", 0.0);
+    s.initial.y = it->optional("y", 0.0);
+    s.initial.theta = it->optional("theta", 0.0);
+    s.initial.vx = it->optional("vx", 0.0);
+    s.initial.vy = it->optional("vy", 0.0);
+    s.initial.omega = it->optional("omega", 0.0);
+    s.initial.wheel_rad_s = it->optional("wheel_rad_s", 0.0);
   }
-  if (auto it = j.find("sensing"); it != j.end()) {
-    p.keys(*it, "/sensing", {"position", "attitude"});
-    s.position = sensing<PositionSensing>(p, *it, "/sensing", "position");
-    s.attitude = sensing<AttitudeSensing>(p, *it, "/sensing", "attitude");
+  if (const auto it = j.find("sensing")) {
+    it->keys({"position", "attitude"});
+    s.position = sensing<PositionSensing>(*it, "position");
+    s.attitude = sensing<AttitudeSensing>(*it, "attitude");
   }
-  if (auto it = j.find("board"); it != j.end()) {
-    p.keys(*it, "/board", {"cutoff", "actuation"});
-    s.cutoff = p.flag(*it, "/board", "cutoff", false);
-    s.actuation = p.flag(*it, "/board", "actuation", true);
+  if (const auto it = j.find("board")) {
+    it->keys({"cutoff", "actuation"});
+    s.cutoff = it->optional("cutoff", false);
+    s.actuation = it->optional("actuation", true);
   }
-  if (auto it = j.find("driver"); it != j.end()) {
-    p.keys(*it, "/driver", {"min_speed"});
-    s.driver_min_speed = p.flag(*it, "/driver", "min_speed", true);
+  if (const auto it = j.find("driver")) {
+    it->keys({"min_speed"});
+    s.driver_min_speed = it->optional("min_speed", true);
   }
-  if (auto it = j.find("surface"); it != j.end()) {
-    p.keys(*it, "/surface", {"drag_N_per_m_s", "drag_Nm_per_rad_s", "slope", "slope_gradient_per_m", "note"});
-    s.surface.drag_N_per_m_s = p.num(*it, "/surface", "drag_N_per_m_s", 0);
-    s.surface.drag_Nm_per_rad_s = p.num(*it, "/surface", "drag_Nm_per_rad_s", 0);
-    if (auto sl = it->find("slope"); sl != it->end()) {
-      const Eigen::VectorXd v = io::vector(doc, *sl, "/surface/slope", 2);
+  if (const auto it = j.find("surface")) {
+    it->keys({"drag_N_per_m_s", "drag_Nm_per_rad_s", "slope", "slope_gradient_per_m"});
+    s.surface.drag_N_per_m_s = it->optional("drag_N_per_m_s", 0.0);
+    s.surface.drag_Nm_per_rad_s = it->optional("drag_Nm_per_rad_s", 0.0);
+    if (const auto sl = it->find("slope")) {
+      const Eigen::VectorXd v = sl->vector(2);
       s.surface.slope = {v[0], v[1]};
     }
-    if (auto g = it->find("slope_gradient_per_m"); g != it->end()) {
-      const Eigen::MatrixXd G = io::matrix(doc, *g, "/surface/slope_gradient_per_m", 2, 2);
+    if (const auto g = it->find("slope_gradient_per_m")) {
+      const Eigen::MatrixXd G = g->matrix(2, 2);
       s.surface.slope_gradient_per_m = {{{G(0, 0), G(0, 1)}, {G(1, 0), G(1, 1)}}};
     }
   }
-  if (auto it = j.find("thrusters"); it != j.end()) {
-    p.keys(*it, "/thrusters", {"asymmetry", "misalignment_rad", "note"});
-    s.thrusters.asymmetry = p.four(*it, "/thrusters", "asymmetry");
-    s.thrusters.misalignment_rad = p.four(*it, "/thrusters", "misalignment_rad");
+  if (const auto it = j.find("thrusters")) {
+    it->keys({"asymmetry", "misalignment_rad"});
+    s.thrusters.asymmetry = four(*it, "asymmetry");
+    s.thrusters.misalignment_rad = four(*it, "misalignment_rad");
   }
-  if (auto it = j.find("imu"); it != j.end()) {
-    p.keys(*it, "/imu", {"gyro_bias_rad_s", "accel_bias_m_s2"});
-    s.gyro_bias_rad_s = p.num(*it, "/imu", "gyro_bias_rad_s", 0);
-    s.accel_bias_m_s2 = p.num(*it, "/imu", "accel_bias_m_s2", 0);
+  if (const auto it = j.find("imu")) {
+    it->keys({"gyro_bias_rad_s", "accel_bias_m_s2"});
+    s.gyro_bias_rad_s = it->optional("gyro_bias_rad_s", 0.0);
+    s.accel_bias_m_s2 = it->optional("accel_bias_m_s2", 0.0);
   }
-  if (auto it = j.find("events"); it != j.end()) {
-    if (!it->is_array()) p.fail("/events", "expected an array of events");
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const std::string path = fmt::format("/events/{}", i);
-      if (!(*it)[i].is_object()) p.fail(path, "expected an object");
-      s.events.push_back(parse_event(p, (*it)[i], path));
-    }
-  }
+  if (const auto it = j.find("events"))
+    for (const Node& e : it->items(-1, "events")) s.events.push_back(parse_event(e));
   return s;
 }
 

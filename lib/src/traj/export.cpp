@@ -10,6 +10,7 @@
 #include "rig/io/error.hpp"
 #include "rig/io/flag_checks.hpp"
 #include "rig/io/json.hpp"
+#include "rig/io/json_writer.hpp"
 #include "rig/traj/export.hpp"
 
 namespace rig::traj {
@@ -27,12 +28,6 @@ void write_preamble(io::CsvWriter& w, const ExportInfo& info) {
   w.comments(info.comments, info.provenance);
   std::vector<std::string> names(sample_columns.begin(), sample_columns.end());
   w.header(names);
-}
-
-// a number rounded to `precision` significant digits (0: unchanged)
-double rounded(double v, int precision) {
-  if (precision <= 0) return v;
-  return std::strtod(fmt::format("{:.{}g}", v, precision).c_str(), nullptr);
 }
 
 } // namespace
@@ -72,13 +67,12 @@ void write_json(std::span<const Sample> samples, std::ostream& out, const Export
   for (std::size_t c = 0; c < sample_columns.size(); ++c) {
     io::Json col = io::Json::array();
     col.get_ref<io::Json::array_t&>().reserve(samples.size());
-    for (const Sample& s : samples) col.push_back(rounded(s.values()[c], info.precision));
+    for (const Sample& s : samples) col.push_back(io::round_digits(s.values()[c], info.precision));
     data[std::string(sample_columns[c])] = std::move(col);
   }
   doc["data"] = std::move(data);
-  io::write_json(out, doc);
-  out.flush();
-  if (!out) fail_io("cannot write the output");
+  // members in alphabetical order, every sample on its own line, as the document has always been written
+  io::write_json(out, io::OrderedJson(doc), io::JsonLayout::expanded);
 }
 
 void write_c_header(std::span<const Sample> samples, std::ostream& out, const ExportInfo& info) {

@@ -62,7 +62,7 @@ TEST_CASE("the decoupled Airsat's gains are written with exact zeros off its cou
   // the solve leaves residues where x, y and theta do not couple
   REQUIRE(g.K_state(0, 1) != 0.0);
   REQUIRE(std::abs(g.K_state(0, 1)) < 1e-20);
-  const OrderedJson j = gains_json(g, "test");
+  const rig::io::OrderedJson j = gains_json(g, "test");
   for (const char* name : {"K", "K_state", "K_integral"}) {
     CAPTURE(name);
     const auto& M = j[name];

@@ -3,6 +3,7 @@ rig_add_unit_tests(control
   ${CMAKE_CURRENT_LIST_DIR}/riccati_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gains_output_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/gains_file_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/zoh_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lti_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lyapunov_test.cpp

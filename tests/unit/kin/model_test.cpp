@@ -1,8 +1,10 @@
 // share/rig/wheel-leg.json and the checks on a model document.
+#include <algorithm>
 #include <numbers>
 #include <string>
 
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include "rig/io/cli.hpp"
 #include "rig/io/json.hpp"
@@ -13,9 +15,10 @@ using namespace rig::kin;
 namespace {
 rig::io::Document shipped() { return rig::io::load_json(rig::io::find_model("wheel-leg").string()); }
 
-std::string error_of(const rig::io::Document& doc, rig::Exit expected = rig::Exit::data) {
+// the document as text again, so that its places are those of the changed text
+std::string error_of(const rig::io::Document& changed, rig::Exit expected = rig::Exit::data) {
   try {
-    parse_model(doc);
+    parse_model(rig::io::parse_json(changed.json.dump(2), changed.name));
   } catch (const rig::Error& e) {
     CHECK(e.code() == expected);
     return e.message();
@@ -86,4 +89,35 @@ TEST_CASE("a model that is not there exits 66") {
   } catch (const rig::Error& e) {
     CHECK(e.code() == rig::Exit::no_input);
   }
+}
+
+TEST_CASE("a model with a duplicate or unknown key is refused at the key's line:col") {
+  const auto diagnostic = [](const std::string& text) {
+    try {
+      parse_model(rig::io::parse_json(text, "m.json"));
+    } catch (const rig::Error& e) {
+      return e.diagnostic("kin-solve");
+    }
+    return std::string();
+  };
+  std::string text = shipped().json.dump(2);
+  const auto at = text.find("\"radius_m\"");
+  std::string dup = text;
+  dup.insert(at, "\"radius_m\": 1, ");
+  CHECK(diagnostic(dup).find("/wheel: duplicate key \"radius_m\"") != std::string::npos);
+  std::string unknown = text;
+  unknown.replace(at, 10, "\"radius_mm\"");
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  const auto col = at - text.rfind('\n', at);
+  CHECK(diagnostic(unknown) == fmt::format("kin-solve: m.json:{}:{}: /wheel: unknown key \"radius_mm\": did you mean \"radius_m\"? "
+                                           "expected one of radius_m, gear_ratio, max_speed_mps",
+                                           line, col));
+}
+
+TEST_CASE("the former schema rig.model/1 is still read as a wheel-leg model") {
+  auto old = shipped();
+  old.json["schema"] = "rig.model/1";
+  CHECK(error_of(old).empty());
+  old.json["schema"] = "rig.airsat-model/1";
+  CHECK(error_of(old).find("expected \"rig.wheel-leg-model/1\" or \"rig.model/1\"") != std::string::npos);
 }

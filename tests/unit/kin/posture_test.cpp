@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include "model_fixture.hpp"
+#include "rig/io/error.hpp"
 #include "rig/kin/posture.hpp"
 #include "support/seed.hpp"
 

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "rig/control/json_out.hpp"
 #include "rig/control/plant.hpp"
 #include "rig/control/riccati.hpp"
 #include "rig/io/json.hpp"
+#include "rig/io/json_writer.hpp"
 
 namespace rig::control {
 
@@ -49,7 +49,12 @@ inline constexpr double negligible_gain = 1e-15;
 Eigen::MatrixXd without_negligible(const Eigen::MatrixXd& K);
 
 //! The rig.gains/1 document of a design.
-OrderedJson gains_json(const Gains& g, const std::string& generator);
+io::OrderedJson gains_json(const Gains& g, const std::string& generator);
+//! Reads a rig.gains/1 document (the gains and, where the file keeps them, the solve's record);
+//! gain matrices must match the named states, inputs and integrated outputs.
+Gains read_gains(const io::Document& doc);
+//! Reads a rig.gains/1 file; a missing file exits 66.
+Gains load_gains(const std::string& path);
 
 //! How the C header of gains is written (rig/io/c_header.hpp style).
 struct HeaderOptions {

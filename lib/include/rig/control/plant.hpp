@@ -4,7 +4,10 @@
 #include <string>
 
 #include "rig/control/lti.hpp"
-#include "rig/io/json.hpp"
+
+namespace rig::io {
+class Node;
+}
 
 namespace rig::control {
 
@@ -12,12 +15,17 @@ namespace rig::control {
 struct Plant {
   std::string name;   //!< "airsat", "joint", or the name the document gives
   StateSpace model;   //!< continuous time; states, inputs and outputs named
-  io::Json limits;    //!< the model's "limits" member, if any (for Bryson defaults)
 };
 
 //! The Airsat 3-DOF body (thesis section 4.2.4, Appendix A lines 231-245): states x, y, theta,
 //! vx, vy, omega (world frame); inputs Fx, Fy (world frame, N) and tau (N m); outputs x, y, theta.
 StateSpace airsat_model(double mass_kg, double inertia_kgm2);
+//! The "body" of a rig.airsat-model/1 document (mass_kg, inertia_kgm2 > 0; frame_x_m, frame_y_m),
+//! read here for the plant and for the simulator's model alike.
+struct AirsatBody {
+  double mass_kg, inertia_kgm2;
+};
+AirsatBody read_airsat_body(const io::Node& body);
 
 //! The non-rigid joint of the wheel-legged robot (paper 001, section 2.4, Tables 3 and 4).
 struct JointParameters {
@@ -26,10 +34,11 @@ struct JointParameters {
 };
 StateSpace joint_model(const JointParameters& p);
 
-//! A plant from a model document (rig.model/1 with name airsat or joint, or a rig.lti/1 with
-//! A, B, C), found by name in share/rig or by path.
+//! A plant from a model document (rig.airsat-model/1, rig.joint-model/1, the former rig.model/1
+//! named airsat or joint, or a rig.lti/1 or bare document with A, B, C), found by name in
+//! share/rig or by path.
 Plant load_plant(const std::string& name_or_path);
 //! A plant from a JSON value of a design document: a name/path string, or an object with A, B, C.
-Plant plant_from_json(const io::Document& doc, const io::Json& value, const std::string& path);
+Plant plant_from_json(const io::Node& value);
 
 } // namespace rig::control

@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 
-#include "rig/io/json.hpp"
+namespace rig::io {
+struct Document;
+}
 
 namespace rig::kin {
 
@@ -31,7 +33,8 @@ struct Model {
   double knee_sign = -1;            //!< sign of theta2 when the knee bends
 };
 
-//! Reads and checks a model document; a missing or bad field is a data error naming it.
+//! Reads and checks a rig.wheel-leg-model/1 document (or the former rig.model/1); a missing, bad
+//! or unknown field is a data error naming it.
 Model parse_model(const io::Document& doc);
 //! Finds a model by name or path (io::find_model) and reads it.
 Model load_model(const std::string& name_or_path);

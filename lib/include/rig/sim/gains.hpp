@@ -7,8 +7,9 @@
 
 namespace rig::sim {
 
-//! Checks the document's shape (states, inputs, integrated outputs, K_state 3x6, K_integral 3x3)
-//! and that a discrete design's dt matches the board's control period; zeroes residue entries.
+//! Reads the document through control::read_gains and checks it for the board (states, inputs,
+//! integrated outputs, K_state 3x6, K_integral 3x3, a discrete design's dt the board's control
+//! period); zeroes residue entries.
 rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_period_s);
 //! Loads and checks a gains file, or standard input for "-"; a missing file exits 66.
 rigfw::LqiGains<double> load_gains(const std::string& path, double control_period_s);
