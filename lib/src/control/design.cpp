@@ -92,15 +92,13 @@ void read_options(const Document& doc, Design& d) {
   d.dt_s.reset();
   if (const auto dt = root.find("dt"); dt && !dt->is_null()) {
     const double v = dt->number();
-    if (!(v > 0)) fail_data(fmt::format("/dt is {}: expected a positive sample period in seconds, or null", v), Where{doc.name});
+    if (!(v > 0)) dt->refuse("expected a positive sample period in seconds, or null");
     d.dt_s = v;
   }
   d.discretization = root.optional<std::string>("discretization", "zoh");
-  if (d.discretization != "zoh" && d.discretization != "lqrd")
-    fail_data(fmt::format("/discretization is \"{}\": expected \"zoh\" or \"lqrd\"", d.discretization), Where{doc.name});
+  if (d.discretization != "zoh" && d.discretization != "lqrd") root.at("discretization").refuse("expected \"zoh\" or \"lqrd\"");
   d.integral_scale = root.optional("integral_scale", 1.0);
-  if (!(d.integral_scale > 0))
-    fail_data(fmt::format("/integral_scale is {}: expected a number > 0", d.integral_scale), Where{doc.name});
+  if (!(d.integral_scale > 0)) root.at("integral_scale").refuse("expected a number > 0");
   d.source = doc.name;
 }
 

@@ -284,6 +284,12 @@ Where Node::where() const {
 
 void Node::fail(std::string_view what) const { fail_data(fmt::format("{}: {}", path_.empty() ? "/" : path_, what), Where{doc_->name}); }
 
+void Node::refuse(std::string_view expectation) const {
+  // a number as the diagnostics print numbers (5, not 5.0); anything else as its JSON text
+  const std::string value = is_number() ? fmt::format("{}", value_->get<double>()) : value_->dump();
+  fail_data(fmt::format("{} is {}: {}", path_.empty() ? "/" : path_, value, expectation), Where{doc_->name});
+}
+
 const Node& Node::keys(std::initializer_list<std::string_view> known) const {
   if (!is_object()) fail(fmt::format("expected an object, got {}", kind_of(*value_)));
   if (place_ == nullptr) return *this;
@@ -360,19 +366,19 @@ double Node::number() const {
 
 double Node::positive() const {
   const double v = number();
-  if (!(v > 0)) fail_data(fmt::format("{} is {}: expected a positive number", path_, v), Where{doc_->name});
+  if (!(v > 0)) refuse("expected a positive number");
   return v;
 }
 
 double Node::non_negative() const {
   const double v = number();
-  if (v < 0) fail_data(fmt::format("{} is {}: expected a number >= 0", path_, v), Where{doc_->name});
+  if (v < 0) refuse("expected a number >= 0");
   return v;
 }
 
 double Node::in_range(double lo, double hi) const {
   const double v = number();
-  if (!(v >= lo && v <= hi)) fail_data(fmt::format("{} is {}: expected a value in [{}, {}]", path_, v, lo, hi), Where{doc_->name});
+  if (!(v >= lo && v <= hi)) refuse(fmt::format("expected a value in [{}, {}]", lo, hi));
   return v;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -12,8 +14,13 @@ namespace rig::kin {
 
 namespace {
 
-void ordered(const io::Document& doc, std::string_view what, double lo, double hi) {
-  if (!(lo < hi)) fail_data(fmt::format("{}: minimum {} is not below maximum {}", what, lo, hi), Where{doc.name});
+// a range [min, max] given as two members of `section`
+std::pair<double, double> range(const io::Node& section, std::string_view min_key, std::string_view max_key) {
+  const double lo = section.at(min_key).number(), hi = section.at(max_key).number();
+  if (!(lo < hi))
+    fail_data(fmt::format("{}/{}, {}: minimum {} is not below maximum {}", section.path(), min_key, max_key, lo, hi),
+              Where{section.document().name});
+  return {lo, hi};
 }
 
 } // namespace
@@ -29,8 +36,7 @@ Model parse_model(const io::Document& doc) {
 
   // hip axes, in the leg order of Table 6
   const io::Node legs = root.at("legs");
-  if (!legs.is_array() || legs.size() != leg_count)
-    fail_data(fmt::format("/legs: expected an array of {} legs {{\"x_m\", \"y_m\"}}", leg_count), Where{doc.name});
+  if (!legs.is_array() || legs.size() != leg_count) legs.fail(fmt::format("expected an array of {} legs {{\"x_m\", \"y_m\"}}", leg_count));
   for (int l = 0; l < leg_count; ++l) {
     const io::Node leg = legs[static_cast<std::size_t>(l)];
     leg.keys({"x_m", "y_m"});
@@ -39,7 +45,7 @@ Model parse_model(const io::Document& doc) {
   for (int i = 0; i < leg_count; ++i)
     for (int j = i + 1; j < leg_count; ++j)
       if ((m.p_leg_body[static_cast<std::size_t>(i)] - m.p_leg_body[static_cast<std::size_t>(j)]).norm() < 1e-6)
-        fail_data(fmt::format("/legs: legs {} and {} are at the same place: expected distinct hip positions", i, j), Where{doc.name});
+        legs.fail(fmt::format("legs {} and {} are at the same place: expected distinct hip positions", i, j));
 
   const io::Node wheel = root.at("wheel");
   wheel.keys({"radius_m", "gear_ratio", "max_speed_mps"});
@@ -51,19 +57,15 @@ Model parse_model(const io::Document& doc) {
   hip.keys({"belt_ratio", "gear_ratio", "steer_min_rad", "steer_max_rad", "steer_rate_max_rad_s"});
   m.hip_belt_ratio = hip.at("belt_ratio").positive();
   m.hip_gear_ratio = hip.at("gear_ratio").positive();
-  m.steer_min_rad = hip.at("steer_min_rad").number();
-  m.steer_max_rad = hip.at("steer_max_rad").number();
+  std::tie(m.steer_min_rad, m.steer_max_rad) = range(hip, "steer_min_rad", "steer_max_rad");
   m.steer_rate_max_rad_s = hip.at("steer_rate_max_rad_s").positive();
-  ordered(doc, "/hip/steer_min_rad, steer_max_rad", m.steer_min_rad, m.steer_max_rad);
   // every direction has theta0 or theta0 + pi inside a range at least pi wide
   if (m.steer_max_rad - m.steer_min_rad < std::numbers::pi)
-    fail_data(fmt::format("/hip: steering range [{}, {}] rad is narrower than pi: expected at least half a turn, "
-                          "so that every direction can be steered forward or reversed",
-                          m.steer_min_rad, m.steer_max_rad),
-              Where{doc.name});
+    hip.fail(fmt::format("steering range [{}, {}] rad is narrower than pi: expected at least half a turn, "
+                         "so that every direction can be steered forward or reversed",
+                         m.steer_min_rad, m.steer_max_rad));
   if (m.steer_min_rad > 0 || m.steer_max_rad < 0)
-    fail_data(fmt::format("/hip: steering range [{}, {}] rad does not hold 0, the starting angle", m.steer_min_rad, m.steer_max_rad),
-              Where{doc.name});
+    hip.fail(fmt::format("steering range [{}, {}] rad does not hold 0, the starting angle", m.steer_min_rad, m.steer_max_rad));
 
   const io::Node leg = root.at("leg");
   leg.keys({"joint1_below_hip_m", "link1_m", "link2_m", "theta1_min_rad", "theta1_max_rad", "theta2_min_rad", "theta2_max_rad",
@@ -71,15 +73,11 @@ Model parse_model(const io::Document& doc) {
   m.joint1_below_hip_m = leg.at("joint1_below_hip_m").non_negative();
   m.link1_m = leg.at("link1_m").positive();
   m.link2_m = leg.at("link2_m").positive();
-  m.theta1_min_rad = leg.at("theta1_min_rad").number();
-  m.theta1_max_rad = leg.at("theta1_max_rad").number();
-  m.theta2_min_rad = leg.at("theta2_min_rad").number();
-  m.theta2_max_rad = leg.at("theta2_max_rad").number();
-  ordered(doc, "/leg/theta1_min_rad, theta1_max_rad", m.theta1_min_rad, m.theta1_max_rad);
-  ordered(doc, "/leg/theta2_min_rad, theta2_max_rad", m.theta2_min_rad, m.theta2_max_rad);
-  m.knee_sign = leg.at("knee_sign").number();
-  if (m.knee_sign != 1.0 && m.knee_sign != -1.0)
-    fail_data(fmt::format("/leg/knee_sign is {}: expected 1 or -1", m.knee_sign), Where{doc.name});
+  std::tie(m.theta1_min_rad, m.theta1_max_rad) = range(leg, "theta1_min_rad", "theta1_max_rad");
+  std::tie(m.theta2_min_rad, m.theta2_max_rad) = range(leg, "theta2_min_rad", "theta2_max_rad");
+  const io::Node knee = leg.at("knee_sign");
+  m.knee_sign = knee.number();
+  if (m.knee_sign != 1.0 && m.knee_sign != -1.0) knee.refuse("expected 1 or -1");
   return m;
 }
 

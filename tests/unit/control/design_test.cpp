@@ -1,6 +1,9 @@
 // The thesis's LQI design against Octave's lqr, the shipped design document, and the design
 // options (integral scale, discrete time, lqrd, Bryson weights).
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 #include <doctest/doctest.h>
@@ -9,6 +12,7 @@
 #include "rig/control/design.hpp"
 #include "rig/control/lqr.hpp"
 #include "rig/io/cli.hpp"
+#include "rig/io/json.hpp"
 
 using namespace rig::control;
 
@@ -113,4 +117,68 @@ TEST_CASE("the non-rigid joint: a stable discrete LQI from its shipped design") 
   for (Eigen::Index i = 0; i < g.solution.poles.size(); ++i) CHECK(std::abs(g.solution.poles(i)) < 1.0);
   CHECK(g.K_integral.cols() == 1);
   CHECK(g.solution.residual < 1e-12);
+}
+
+namespace {
+std::string design_error(const std::string& text) {
+  try {
+    (void)read_design(rig::io::parse_json(text, "d.json"));
+  } catch (const rig::Error& e) {
+    CHECK(e.code() == rig::Exit::data);
+    return e.diagnostic("lqi-gains");
+  }
+  return {};
+}
+} // namespace
+
+TEST_CASE("a design document: duplicate and unknown keys refused at their line:col, in the design and its plant") {
+  const std::string plant = R"({"A": [[0, 1], [0, 0]], "B": [[0], [1]]})";
+  const auto doc = [&](const std::string& weights, const std::string& p) {
+    return "{\"schema\": \"rig.design/1\",\n\"plant\": " + p + ",\n\"weights\": " + weights + "}";
+  };
+  CHECK(design_error(doc(R"({"Q": [1, 1], "R": [1]})", plant)).empty());
+  CHECK(design_error(doc(R"({"Q": [1, 1], "R": [1], "R": [2]})", plant)) ==
+        "lqi-gains: d.json:3:36: /weights: duplicate key \"R\": it was given at 3:26 already");
+  CHECK(design_error(doc(R"({"Q": [1, 1], "R": [1], "N_": [[0], [0]]})", plant)) ==
+        "lqi-gains: d.json:3:36: /weights: unknown key \"N_\": did you mean \"N\"? expected one of Q, R, N, Q_max, R_max, bryson");
+  // the plant given inline, as matrices
+  CHECK(design_error(doc(R"({"Q": [1, 1], "R": [1]})", R"({"A": [[0, 1], [0, 0]], "B": [[0], [1]], "input": ["u"]})")) ==
+        "lqi-gains: d.json:2:51: /plant: unknown key \"input\": did you mean \"inputs\"? expected one of name, A, B, C, D, states, inputs, outputs");
+  CHECK(design_error(doc(R"({"Q": [1, 1], "R": [1]})", R"({"A": [[0, 1], [0, 0]], "A": [[0]], "B": [[0], [1]]})"))
+            .find("d.json:2:34: /plant: duplicate key \"A\": it was given at 2:11 already") != std::string::npos);
+  // a value is named by its path
+  CHECK(design_error("{\"schema\": \"rig.design/1\", \"plant\": " + plant + ", \"weights\": {\"Q\": [1, 1], \"R\": [1]}, \"dt\": -1}") ==
+        "lqi-gains: d.json: /dt is -1: expected a positive sample period in seconds, or null");
+}
+
+TEST_CASE("plant documents: each shape by its schema, the former rig.model/1 by its name, strictly") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "rig-plant-test";
+  fs::create_directories(dir);
+  const auto plant_error = [&](const std::string& text) {
+    const fs::path f = dir / "p.json";
+    std::ofstream(f) << text;
+    try {
+      (void)load_plant(f.string());
+    } catch (const rig::Error& e) {
+      return e.diagnostic("lqi-gains");
+    }
+    return std::string();
+  };
+  const std::string joint = R"("motor": {"R_ohm": 2, "k_Nm_per_sqrtW": 7, "Bv_Nms": 0.6}, "joint": {"K_Nm_per_rad": 10, "B_Nms_per_rad": 0.03, "J_kgm2": 0.003})";
+  CHECK(plant_error(R"({"schema": "rig.joint-model/1", "name": "joint", )" + joint + "}").empty());
+  CHECK(plant_error(R"({"schema": "rig.model/1", "name": "joint", )" + joint + "}").empty());
+  // the former schema is ambiguous without the name
+  CHECK(plant_error(R"({"schema": "rig.model/1", )" + joint + "}").find("not a plant") != std::string::npos);
+  CHECK(plant_error(R"({"schema": "rig.joint-model/1", "motor": {"R_ohm": 2, "k_Nm_per_sqrtW": 7, "Bv_Nms": 0.6, "Bv_Nm": 1}, "joint": {}})")
+            .find("p.json:1:91: /motor: unknown key \"Bv_Nm\": did you mean \"Bv_Nms\"?") != std::string::npos);
+  CHECK(plant_error(R"({"schema": "rig.airsat-model/1", "body": {"mass_kg": 9.56, "inertia_kgm2": 0.2, "mass_kg": 9}})")
+            .find("p.json:1:81: /body: duplicate key \"mass_kg\": it was given at 1:43 already") != std::string::npos);
+  CHECK(plant_error(R"({"schema": "rig.airsat-model/1", "body": {"mass_kg": 9.56, "inertia": 0.2}})")
+            .find("/body: unknown key \"inertia\"") != std::string::npos);
+  CHECK(plant_error(R"({"schema": "rig.lti/1", "A": [[0]], "B": [[1]], "dtt": 1})").find("p.json:1:49: /: unknown key \"dtt\"") !=
+        std::string::npos);
+  // a bare document of matrices is a plant too
+  CHECK(plant_error(R"({"A": [[0]], "B": [[1]]})").empty());
+  fs::remove_all(dir);
 }

@@ -1,9 +1,17 @@
 // Bad input: clear errors with DESIGN.md's exit codes.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <sstream>
 
+#include <fmt/format.h>
+
+#include "rig/io/cli.hpp"
+#include "rig/sim/airsat_model.hpp"
 #include "run_helpers.hpp"
 
 using rig::Exit;
@@ -115,4 +123,51 @@ TEST_CASE("lqi-gains' designs match the Octave lqr fixtures the tests were first
       for (int c = 0; c < 3; ++c) CHECK(p.designed.K_integral[r][c] == doctest::Approx(octave.K_integral[r][c]).epsilon(1e-6).scale(1e-12));
     }
   }
+}
+
+TEST_CASE("scenario: a duplicate or unknown key is refused at the key's line:col") {
+  std::string msg;
+  const auto sc = [](const std::string& text) { rig::sim::parse_scenario(text, "s.json"); };
+  CHECK(code_of([&] { sc("{\"schema\": \"rig.scenario/1\",\n \"events\": [{\"type\": \"torque\", \"t\": 1, \"t\": 2}]}"); }, &msg) == Exit::data);
+  CHECK(msg == "sim-run: s.json:2:40: /events/0: duplicate key \"t\": it was given at 2:32 already");
+  CHECK(code_of([&] { sc("{\"schema\": \"rig.scenario/1\",\n \"events\": [{\"type\": \"torque\", \"t\": 1, \"torque_nm\": 2}]}"); }, &msg) == Exit::data);
+  CHECK(msg == "sim-run: s.json:2:40: /events/0: unknown key \"torque_nm\": did you mean \"torque_Nm\"? expected one of type, t, "
+               "duration_s, torque_Nm");
+  // notes stand anywhere
+  CHECK(code_of([&] { sc(R"({"schema":"rig.scenario/1","note":"n","surface":{"note":"n"},"events":[{"type":"torque","note":"n"}]})"); }) == Exit::ok);
+}
+
+TEST_CASE("the Airsat model: its own schema (or the former rig.model/1), every section's keys checked") {
+  namespace fs = std::filesystem;
+  std::ifstream in(rig::io::find_model("airsat").string());
+  const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const fs::path dir = fs::temp_directory_path() / "rig-airsat-model-test";
+  fs::create_directories(dir);
+  const auto load = [&](const std::string& text, std::string* message) {
+    std::ofstream(dir / "m.json") << text;
+    return code_of([&] { (void)rig::sim::load_airsat_model((dir / "m.json").string()); }, message);
+  };
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string t = shipped;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  std::string msg;
+  CHECK(load(shipped, &msg) == Exit::ok);
+  CHECK(load(edited("rig.airsat-model/1", "rig.model/1"), &msg) == Exit::ok);
+  CHECK(load(edited("rig.airsat-model/1", "rig.wheel-leg-model/1"), &msg) == Exit::data);
+  CHECK(msg.find("expected \"rig.airsat-model/1\" or \"rig.model/1\"") != std::string::npos);
+  // a misspelt key, a whole misspelt section, a key given twice: each at its line:col
+  const auto line_col = [&](const std::string& key) {
+    const auto at = shipped.find(key);
+    return fmt::format("m.json:{}:{}:", 1 + std::count(shipped.begin(), shipped.begin() + static_cast<long>(at), '\n'),
+                       at - shipped.rfind('\n', at));
+  };
+  CHECK(load(edited("\"gamma\"", "\"gama\""), &msg) == Exit::data);
+  CHECK(msg.find(line_col("\"gamma\"") + " /thruster: unknown key \"gama\": did you mean \"gamma\"?") != std::string::npos);
+  CHECK(load(edited("\"tracker\"", "\"trackers\""), &msg) == Exit::data);
+  CHECK(msg.find(line_col("\"tracker\"") + " /: unknown key \"trackers\": did you mean \"tracker\"?") != std::string::npos);
+  CHECK(load(edited("\"gamma\"", "\"gas_temperature_K\": 300, \"gamma\""), &msg) == Exit::data);
+  CHECK(msg.find(" /thruster: duplicate key \"gas_temperature_K\"") != std::string::npos);
+  fs::remove_all(dir);
 }

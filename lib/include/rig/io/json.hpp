@@ -60,6 +60,8 @@ class Node {
   [[nodiscard]] Where where() const;
   //! A data error "path: what" in the document.
   [[noreturn]] void fail(std::string_view what) const;
+  //! A data error about the value itself: "path is value: expectation".
+  [[noreturn]] void refuse(std::string_view expectation) const;
 
   [[nodiscard]] bool is_null() const { return value_->is_null(); }
   [[nodiscard]] bool is_object() const { return value_->is_object(); }
