@@ -5,6 +5,7 @@ target_sources(rig PRIVATE
   src/io/csv_writer.cpp
   src/io/table.cpp
   src/io/json.cpp
+  src/io/json_node.cpp
   src/io/json_writer.cpp
   src/io/cli.cpp
   src/io/files.cpp
