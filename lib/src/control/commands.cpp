@@ -118,13 +118,12 @@ int run_c2d(const C2dOptions& o, const std::string& provenance) {
   // a bare model {"A": .., "B": ..} may leave the schema out
   (void)io::accept_schema(doc, {"rig.lti/1"}, true);
   const Node j = doc.root();
-  j.keys({"name", "A", "B", "C", "D", "states", "inputs", "outputs", "dt", "discretization", "generator"});
-  const Eigen::MatrixXd A = j.at("A").matrix();
-  const Eigen::MatrixXd B = j.at("B").matrix();
+  const LtiModel model = read_lti(j);
+  const Eigen::MatrixXd& A = model.model.A;
+  const Eigen::MatrixXd& B = model.model.B;
   double dt = 0;
-  const auto dt_member = j.find("dt");
   if (o.dt_s) dt = *o.dt_s;
-  else if (dt_member && !dt_member->is_null()) dt = dt_member->number();
+  else if (model.dt_s) dt = *model.dt_s;
   else fail_usage("c2d: no sample period: give --dt or \"dt\" in the model");
   Discretized z;
   try {

@@ -20,10 +20,12 @@ std::vector<std::string> names(const Node& obj, const char* key, Eigen::Index co
   return out;
 }
 
-// a plant written as matrices: A, B, optional C (default: all states), D ignored
-StateSpace matrices(const Node& obj) {
-  obj.keys({"name", "A", "B", "C", "D", "states", "inputs", "outputs"});
-  StateSpace s;
+} // namespace
+
+LtiModel read_lti(const Node& obj) {
+  obj.keys({"name", "A", "B", "C", "D", "states", "inputs", "outputs", "dt", "discretization", "generator"});
+  LtiModel lti;
+  StateSpace& s = lti.model;
   const Node A = obj.at("A");
   s.A = A.matrix();
   if (s.A.rows() != s.A.cols())
@@ -35,11 +37,24 @@ StateSpace matrices(const Node& obj) {
     fail_data(fmt::format("{} is {} x {}: expected {} rows (the rows of A)", B.path(), s.B.rows(), s.B.cols(), n), Where{B.document().name});
   const auto C = obj.find("C");
   s.C = C ? C->matrix(-1, n) : Eigen::MatrixXd::Identity(n, n);
-  s.D = Eigen::MatrixXd::Zero(s.C.rows(), s.B.cols());
+  const auto D = obj.find("D");
+  s.D = D ? D->matrix(static_cast<int>(s.C.rows()), static_cast<int>(s.B.cols())) : Eigen::MatrixXd::Zero(s.C.rows(), s.B.cols());
   s.states = names(obj, "states", n, "x");
   s.inputs = names(obj, "inputs", s.B.cols(), "u");
   s.outputs = C ? names(obj, "outputs", s.C.rows(), "y") : s.states;
-  return s;
+  if (const auto dt = obj.find("dt"); dt && !dt->is_null()) lti.dt_s = dt->positive();
+  if (const auto z = obj.find("discretization")) (void)z->string();
+  if (const auto g = obj.find("generator")) (void)g->string();
+  return lti;
+}
+
+namespace {
+
+// a continuous plant given as matrices (a rig.lti/1 without dt)
+StateSpace matrices(const Node& obj) {
+  LtiModel lti = read_lti(obj);
+  if (lti.dt_s) obj.at("dt").refuse("expected a continuous plant (no dt); a discrete design takes the design's dt");
+  return std::move(lti.model);
 }
 
 Plant from_model(const Document& doc) {

@@ -143,7 +143,8 @@ TEST_CASE("a design document: duplicate and unknown keys refused at their line:c
         "lqi-gains: d.json:3:36: /weights: unknown key \"N_\": did you mean \"N\"? expected one of Q, R, N, Q_max, R_max, bryson");
   // the plant given inline, as matrices
   CHECK(design_error(doc(R"({"Q": [1, 1], "R": [1]})", R"({"A": [[0, 1], [0, 0]], "B": [[0], [1]], "input": ["u"]})")) ==
-        "lqi-gains: d.json:2:51: /plant: unknown key \"input\": did you mean \"inputs\"? expected one of name, A, B, C, D, states, inputs, outputs");
+        "lqi-gains: d.json:2:51: /plant: unknown key \"input\": did you mean \"inputs\"? expected one of name, A, B, C, D, states, inputs, outputs, "
+        "dt, discretization, generator");
   CHECK(design_error(doc(R"({"Q": [1, 1], "R": [1]})", R"({"A": [[0, 1], [0, 0]], "A": [[0]], "B": [[0], [1]]})"))
             .find("d.json:2:34: /plant: duplicate key \"A\": it was given at 2:11 already") != std::string::npos);
   // a value is named by its path
@@ -178,7 +179,10 @@ TEST_CASE("plant documents: each shape by its schema, the former rig.model/1 by 
             .find("/body: unknown key \"inertia\"") != std::string::npos);
   CHECK(plant_error(R"({"schema": "rig.lti/1", "A": [[0]], "B": [[1]], "dtt": 1})").find("p.json:1:49: /: unknown key \"dtt\"") !=
         std::string::npos);
-  // a bare document of matrices is a plant too
+  // a bare document of matrices is a plant too, but not a discrete one (c2d's output)
   CHECK(plant_error(R"({"A": [[0]], "B": [[1]]})").empty());
+  CHECK(plant_error(R"({"schema": "rig.lti/1", "A": [[1]], "B": [[0.1]], "dt": 0.1})") ==
+        "lqi-gains: " + (dir / "p.json").string() + ": /dt is 0.1: expected a continuous plant (no dt); a discrete design takes the design's dt");
+  CHECK(plant_error(R"({"A": [[0]], "B": [[1]], "D": [[0, 0]]})").find("/D/0: expected 1 numbers in a row, got 2") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Plants by name or document: the Airsat double integrator, the wheel-legged robot's
 // non-rigid joint, or any A, B, C given as matrices.
+#include <optional>
 #include <string>
 
 #include "rig/control/lti.hpp"
@@ -33,6 +34,15 @@ struct JointParameters {
   double K_Nm_per_rad, B_Nms_per_rad, J_kgm2; //!< joint: spring, damper, link inertia
 };
 StateSpace joint_model(const JointParameters& p);
+
+//! A rig.lti/1 model: A, B, optional C (default: all states) and D, the names of its states,
+//! inputs and outputs (default x0.., u0.., y0..) and, for a discrete model, dt. Its writer is
+//! lqi-gains c2d (commands.cpp).
+struct LtiModel {
+  StateSpace model;
+  std::optional<double> dt_s;
+};
+LtiModel read_lti(const io::Node& obj);
 
 //! A plant from a model document (rig.airsat-model/1, rig.joint-model/1, the former rig.model/1
 //! named airsat or joint, or a rig.lti/1 or bare document with A, B, C), found by name in
