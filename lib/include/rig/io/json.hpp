@@ -25,7 +25,8 @@ using Json = nlohmann::json;
 struct Place; // where a value and its members' keys stand in the text (json.cpp)
 class Node;
 
-//! A parsed document, the name it came from and the places of its values, for diagnostics.
+//! A parsed document, the name it came from and the places of its values in its text, for
+//! diagnostics (a changed `json` keeps the places of the text it was parsed from).
 struct Document {
   Json json;
   std::string name;
