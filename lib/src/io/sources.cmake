@@ -7,6 +7,8 @@ target_sources(rig PRIVATE
   src/io/json.cpp
   src/io/provenance.cpp
   src/io/data.cpp
+  src/io/json_node.cpp
+  src/io/json_writer.cpp
   src/io/files.cpp
   src/io/flag_checks.cpp
   src/io/c_header.cpp)

@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "rig/io/json.hpp"
+#include "rig/io/json_writer.hpp"
 #include "rig/sim/joint_run.hpp"
 #include "rig/sim/step_response.hpp"
 
@@ -31,7 +32,8 @@ void write_joint_summary(std::ostream& out, const JointSummary& s) {
   io::Json columns = io::Json::array();
   for (const auto& c : s.columns) columns.push_back({{"name", c.name}, {"unit", c.unit}});
   j["columns"] = columns;
-  io::write_json(out, j);
+  // members in alphabetical order, as the airsat summary writes them
+  io::write_json(out, io::OrderedJson(j));
 }
 
 } // namespace rig::sim
