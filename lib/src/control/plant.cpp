@@ -67,6 +67,7 @@ Plant from_model(const Document& doc) {
   // the former rig.model/1 is unambiguous by its name
   if (schema == "rig.airsat-model/1" || (schema == "rig.model/1" && name == "airsat")) {
     // the plant is the body; the other sections are the simulator's (sim::load_airsat_model)
+    check_airsat_model_sections(root);
     const AirsatBody body = read_airsat_body(root.at("body"));
     p.model = airsat_model(body.mass_kg, body.inertia_kgm2);
   } else if (schema == "rig.joint-model/1" || (schema == "rig.model/1" && name == "joint")) {
@@ -147,6 +148,10 @@ StateSpace joint_model(const JointParameters& p) {
 Plant load_plant(const std::string& name_or_path) {
   const auto path = io::find_data(name_or_path, io::DataKind::model);
   return from_model(io::load_json(path.string()));
+}
+
+void check_airsat_model_sections(const Node& root) {
+  root.keys({"name", "body", "limits", "thruster", "valve", "gas", "feet", "wheel", "motor", "driver", "board", "envelope", "imu", "tracker"});
 }
 
 AirsatBody read_airsat_body(const Node& body) {

@@ -28,7 +28,7 @@ AirsatModel load_airsat_model(const std::string& name_or_path) {
   const io::Document doc = io::load_json(io::find_data(name_or_path, io::DataKind::model).string());
   (void)io::accept_schema(doc, {"rig.airsat-model/1", "rig.model/1"});
   const io::Node root = doc.root();
-  root.keys({"name", "body", "limits", "thruster", "valve", "gas", "feet", "wheel", "motor", "driver", "board", "envelope", "imu", "tracker"});
+  control::check_airsat_model_sections(root);
   const double inf = HUGE_VAL;
   AirsatModel m;
   // the body is the plant's too (control::read_airsat_body)

@@ -5,4 +5,5 @@ rig_add_unit_tests(io
   ${CMAKE_CURRENT_LIST_DIR}/json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/provenance_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/data_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/files_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/files_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/every_document_test.cpp)

@@ -27,8 +27,11 @@ struct AirsatBody {
   double mass_kg, inertia_kgm2;
 };
 AirsatBody read_airsat_body(const io::Node& body);
+//! Refuses a top-level key a rig.airsat-model/1 document does not have (its sections: the body,
+//! read here, and the simulator's), for both readers of the document.
+void check_airsat_model_sections(const io::Node& root);
 
-//! The non-rigid joint of the wheel-legged robot (paper 001, section 2.4, Tables 3 and 4).
+//! The non-rigid joint of the wheel-legged robot (paper section 2.4, Tables 3 and 4).
 struct JointParameters {
   double R_ohm, k_Nm_per_sqrtW, Bv_Nms;  //!< motor: resistance, motor constant, viscous friction
   double K_Nm_per_rad, B_Nms_per_rad, J_kgm2; //!< joint: spring, damper, link inertia
