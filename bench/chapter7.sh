@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Thesis 7.2.2 (issue 11): the chapter7 push on a 120 s zero-heading hold with four gain sets, and
+# Thesis 7.2.2: the chapter7 push on a 120 s zero-heading hold with four gain sets, and
 # the figures that must not move (the sine case, the 30-degree rotation, the cut-off). Prints the
 # table of bench/chapter7.md. Not a timing: a fidelity check against the thesis's figures.
 # Usage: bench/chapter7.sh [BUILD_DIR] [MODEL]   (default ../build, airsat; MODEL may be a path,

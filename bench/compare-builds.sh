@@ -4,8 +4,9 @@
 # medians and their ratio. Use it to show a refactoring did not cost speed: build the parent
 # commit in one tree and the change in another, then
 #   bash bench/compare-builds.sh OLD_BUILD NEW_BUILD [RUNS]     (RUNS default 11)
-# A build is a folder with bin/ (and bench/bench-csv-cat). Each job's outputs are also compared:
-# the two builds must give the same bytes, or the timing is of different work.
+# A build is a folder with bin/ (and bench/bench-csv-cat), and share/rig when its models differ
+# from the source tree's (a build of an older commit). Each job's outputs are also compared: the
+# two builds must give the same bytes, or the timing is of different work.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 old=$(cd "${1:?usage: compare-builds.sh OLD_BUILD NEW_BUILD [RUNS]}" && pwd)
@@ -22,9 +23,10 @@ awk -v n=1000000 'BEGIN { print "t,v,vn,omega";
   > "$work/twist.csv"
 awk 'BEGIN{print "t,a,b,c"; for(i=0;i<1000000;i++){t=i*0.001;
   printf "%.3f,%.6f,%.6f,%.6f\n", t, sin(t), cos(3*t)+((i%99991)==0?5:0), (0.001*i)%7}}' > "$work/log.csv"
-"$old/bin/gen-trajectory" sine --a1 0.1 --a2 0.5 --omega 0.1 --t-end 25 --vmax 0.06 --amax 0.002 \
+share_of() { if [ -d "$1/share/rig" ]; then echo "$1/share/rig"; else echo "$here/../share/rig"; fi; }
+RIG_SHARE=$(share_of "$old") "$old/bin/gen-trajectory" sine --a1 0.1 --a2 0.5 --omega 0.1 --t-end 25 --vmax 0.06 --amax 0.002 \
   --dt 0.1 --duration 100 > "$work/ref.csv"
-"$old/bin/lqi-gains" design airsat-lqi > "$work/gains.json"
+RIG_SHARE=$(share_of "$old") "$old/bin/lqi-gains" design airsat-lqi > "$work/gains.json"
 
 # name and command, with @ standing for the build folder and OUT for the output file
 jobs=(
@@ -51,8 +53,8 @@ printf '%-20s %12s %12s %8s\n' job "old ms" "new ms" new/old
 for job in "${jobs[@]}"; do
   name=${job%%|*}
   template=${job#*|}
-  cmd_old=${template//@/$old}; cmd_old=${cmd_old//OUT/$work/out.old}
-  cmd_new=${template//@/$new}; cmd_new=${cmd_new//OUT/$work/out.new}
+  cmd_old="RIG_SHARE=$(share_of "$old") ${template//@/$old}"; cmd_old=${cmd_old//OUT/$work/out.old}
+  cmd_new="RIG_SHARE=$(share_of "$new") ${template//@/$new}"; cmd_new=${cmd_new//OUT/$work/out.new}
   bash -c "$cmd_old"; bash -c "$cmd_new" # warm-up, and the outputs to compare
   # the provenance line names the program's path: compare what follows it
   if ! cmp -s <(grep -av '^# ' "$work/out.old") <(grep -av '^# ' "$work/out.new"); then

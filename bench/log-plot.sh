@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # log-plot: a CSV log of 10^6 rows x 3 series drawn to an 800x600 PNG, side by side with
-# gnuplot's pngcairo terminal on the same file (issue 6: under 1 s).
+# gnuplot's pngcairo terminal on the same file (target: under 1 s).
 # usage: bench/log-plot.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 build=${1:-build}

@@ -8,7 +8,7 @@ add_library(rig_cli STATIC
 target_include_directories(rig_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(rig_cli PUBLIC rig CLI11::CLI11)
 
-# The seven programs; each is a thin main over the library (DESIGN.md, Layout).
+# The seven programs; each is a thin main over the library (doc/design.md, Layout).
 foreach(program gen-trajectory lqi-gains kin-solve sim-run bus-send ota-push log-plot)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${program}.cpp)
     rig_add_program(${program})

@@ -1,4 +1,4 @@
-# The portable firmware (DESIGN.md, The portable core): header-only, compiled into lib (software in
+# The portable firmware (doc/design.md, The portable core): header-only, compiled into lib (software in
 # the loop) and, as a test, with arm-none-eabi-g++ for the boards.
 #   rigfw_core    what any board uses: firmware/core (rigfw/) and the generic hal (righal/)
 #   rigfw_airsat  the Airsat board: its modules, its hal and the app (firmware/airsat)

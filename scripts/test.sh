@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the whole suite twice (DESIGN.md, Tests): an optimized build, then a
+# Sets up, builds and runs the whole suite twice (doc/design.md, Tests): an optimized build, then a
 # debug build under AddressSanitizer and UndefinedBehaviorSanitizer.
 # usage: scripts/test.sh [--fast]   (--fast: the optimized build only)
 set -euo pipefail

@@ -1,4 +1,4 @@
-# The suite (DESIGN.md, Tests): unit tests per module, golden-file CLI cases, man pages.
+# The suite (doc/design.md, Tests): unit tests per module, golden-file CLI cases, man pages.
 find_package(doctest REQUIRED)
 
 foreach(module io cli traj control kin sim plot bus ota firmware)

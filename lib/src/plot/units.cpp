@@ -1,4 +1,4 @@
-// Units from column names (units.hpp): the standard names of DESIGN.md, unit suffixes such as
+// Units from column names (units.hpp): the standard names of doc/design.md, unit suffixes such as
 // `_deg` or `_Nm`, and the quantity words force, torque, voltage and current.
 #include "rig/plot/units.hpp"
 
@@ -32,7 +32,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 16> unit_suf
 // suffixes that qualify a quantity without changing its unit (`x_ref`, `theta_err`)
 constexpr std::array<std::string_view, 6> qualifiers{"_ref", "_err", "_error", "_cmd", "_est", "_meas"};
 
-// the standard column names of DESIGN.md
+// the standard column names of doc/design.md
 constexpr std::array<std::pair<std::string_view, std::string_view>, 15> standard{{
     {"t", "s"},       {"x", "m"},       {"y", "m"},      {"z", "m"},       {"s", "m"},
     {"theta", "rad"}, {"vx", "m/s"},    {"vy", "m/s"},   {"v", "m/s"},     {"vn", "m/s"},

@@ -1,5 +1,5 @@
-// Re-parameterizing a curve r(tau) by its true arc length s (issue 2; the thesis's Appendix A
-// maps s linearly onto tau instead, see shared/seeds/README.md):
+// Re-parameterizing a curve r(tau) by its true arc length s (the thesis's Appendix A
+// maps s linearly onto tau instead, see doc/design.md, the publications' slips):
 //   s(tau) = integral_0^tau |r'(u)| du   (adaptive Gauss-Kronrod 7-15 panels)
 //   tau(s) by Newton's method on s(tau) - s inside the panel holding s, kept in bracket.
 #include <algorithm>

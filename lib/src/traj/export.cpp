@@ -1,4 +1,4 @@
-// Output formats of gen-trajectory: CSV (DESIGN.md data contract), rig.trajectory/1 JSON, and a
+// Output formats of gen-trajectory: CSV (doc/design.md data contract), rig.trajectory/1 JSON, and a
 // C header of const float arrays for the boards (thesis 5.1.1), in the style of rig/io/c_header.hpp.
 #include <cstdlib>
 #include <ostream>

@@ -1,4 +1,4 @@
-// Smoothing the velocity columns of sampled trajectories (issue 2, --filter-hz).
+// Smoothing the velocity columns of sampled trajectories (gen-trajectory --filter-hz).
 #include "rig/traj/butterworth.hpp"
 #include "rig/traj/sampler.hpp"
 
@@ -6,7 +6,7 @@ namespace rig::traj {
 
 // --filter-hz: the velocity columns through the zero-phase low-pass at the real sample rate
 // 1/dt (the thesis's Appendix A designs it for 100 Hz while sampling at 10 Hz; see
-// shared/seeds/README.md), then the accelerations as their derivatives
+// doc/design.md, the publications' slips), then the accelerations as their derivatives
 void filter_velocities(std::vector<Sample>& samples, double cutoff_hz, double period_s) {
   const Filter f = butter_lowpass(2, cutoff_hz, 1.0 / period_s);
   const auto column = [&](double Sample::*field) {

@@ -1,7 +1,7 @@
 // rigfw::store_record / load_record on a fake NOR flash (erase sets 0xFF, a write can only clear
 // bits): a joint's settings round-trip; erased, foreign and damaged records do not load; and a
 // store cut by a power loss before each of its flash operations in turn never loads as a mixture
-// (the MCUboot simulator's test, DESIGN.md).
+// (the MCUboot simulator's test, doc/design.md).
 #include <cstdint>
 #include <cstring>
 #include <vector>

@@ -1,4 +1,4 @@
-// write_shortest() must give the bytes fmt::format("{}") gives (DESIGN.md: numbers print as
+// write_shortest() must give the bytes fmt::format("{}") gives (doc/design.md: numbers print as
 // fmt::format("{}")), on every kind of double: random bit patterns over all exponents, short
 // decimals like the ones tables hold, whole numbers, and the edges of the fixed/exponent layout.
 #include <doctest/doctest.h>

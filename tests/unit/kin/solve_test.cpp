@@ -40,7 +40,7 @@ rig::io::Table table(const std::string& csv) {
 }
 } // namespace
 
-TEST_CASE("forward: leg columns of DESIGN.md, extra columns passed through, flags and scale") {
+TEST_CASE("forward: leg columns of doc/design.md, extra columns passed through, flags and scale") {
   const std::string out = run({}, "# from a test\nt,v,vn,omega,run\n0,0.5,0,0,7\n0.5,0,0,0,7\n");
   const auto t = table(out);
   CHECK(t.comments.front() == "# from a test");

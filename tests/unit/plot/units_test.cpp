@@ -1,4 +1,4 @@
-// Units from the column names of DESIGN.md.
+// Units from the column names of doc/design.md.
 #include <doctest/doctest.h>
 
 #include "rig/plot/units.hpp"

@@ -1,4 +1,4 @@
-// The Must-show runs of issue 5: the thesis sine case, the 30-degree rotation, chapter 7's limit
+// The thesis's runs: the thesis sine case, the 30-degree rotation, chapter 7's limit
 // cycle and its cut-off, and the convergence of the PWM-edge integration.
 #include <doctest/doctest.h>
 

@@ -1,4 +1,4 @@
-// Bad input: clear errors with DESIGN.md's exit codes.
+// Bad input: clear errors with doc/design.md's exit codes.
 #include <doctest/doctest.h>
 
 #include <algorithm>

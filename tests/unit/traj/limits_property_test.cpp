@@ -1,4 +1,4 @@
-// Property test (issue 2, Must show): over randomized shapes and limits, the sampled trajectory
+// Property test: over randomized shapes and limits, the sampled trajectory
 // never exceeds the speed, acceleration, jerk or heading-rate limits, and ends exactly at the
 // path's end. Seeded: RIG_TEST_SEED, count scaled by RIG_TEST_SCALE.
 #include <doctest/doctest.h>

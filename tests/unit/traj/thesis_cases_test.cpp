@@ -1,4 +1,4 @@
-// The "Must show" cases of issue 2: each shape sampled as gen-trajectory samples it, checked
+// The thesis's cases: each shape sampled as gen-trajectory samples it, checked
 // against geometry and profile formulas computed here independently.
 #include <doctest/doctest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// CSV tables of numbers (DESIGN.md, Data contracts): a header of names, '#' comments, rows.
+// CSV tables of numbers (doc/design.md, Data contracts): a header of names, '#' comments, rows.
 #include <cstddef>
 #include <cstdio>
 #include <iosfwd>

@@ -7,7 +7,7 @@
 
 namespace rig {
 
-//! Exit status of every program (DESIGN.md, Errors and exit status).
+//! Exit status of every program (doc/design.md, Errors and exit status).
 enum class Exit : int {
   ok = 0,        //!< success
   failed = 1,    //!< the operation failed: no stabilizing solution, diverged, no answer

@@ -1,5 +1,5 @@
 #pragma once
-// Inputs and outputs named by path or "-" (DESIGN.md, Data contracts), with the rules a user can
+// Inputs and outputs named by path or "-" (doc/design.md, Data contracts), with the rules a user can
 // rely on: what a failed run leaves behind, and what is replaced or written in place.
 #include <filesystem>
 #include <fstream>

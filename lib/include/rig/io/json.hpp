@@ -1,5 +1,5 @@
 #pragma once
-// JSON documents (DESIGN.md, Data contracts): one object with a "schema" member, read strictly
+// JSON documents (doc/design.md, Data contracts): one object with a "schema" member, read strictly
 // through Node, a view of one value that knows its document, its JSON pointer (/plant/Q/2) and
 // its line:col. A duplicate key is an error where it is given again; a key the reader does not
 // know is an error at its line:col with the nearest known key. Keys named "note" or "source", or

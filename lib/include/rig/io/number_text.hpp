@@ -1,5 +1,5 @@
 #pragma once
-// The text of a number in a CSV table (DESIGN.md, Data contracts): the shortest text that reads
+// The text of a number in a CSV table (doc/design.md, Data contracts): the shortest text that reads
 // back to the same double, laid out exactly as fmt::format("{}") lays it out.
 #include <cstddef>
 

@@ -45,7 +45,7 @@ int kin_solve(const KinSolveOptions& options, const io::Streams& streams);
 int solve(const SolveOptions& options, std::istream& in, const std::string& in_name, std::ostream& out,
           std::ostream& diagnostics, const io::Provenance& provenance);
 
-//! Column names of leg l, as in DESIGN.md ("leg2_steer").
+//! Column names of leg l, as in doc/design.md ("leg2_steer").
 std::string leg_column(int leg, std::string_view what);
 
 } // namespace rig::kin

@@ -1,5 +1,5 @@
 #pragma once
-// The unit of a column, from its name (DESIGN.md, Data contracts: SI units; a quantity in other
+// The unit of a column, from its name (doc/design.md, Data contracts: SI units; a quantity in other
 // units says so in its name, `angle_deg`).
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-// The free link on its spring joint (paper 001, section 3), about the spring's rest angle:
+// The free link on its spring joint (paper section 3), about the spring's rest angle:
 //   J dw/dt = -k theta - B w - f_c sgn(w),   dtheta/dt = w,
 // with Coulomb friction f_c: at rest the link stays (sticks) while |k theta| <= f_c. Gravity is
 // left out (the rig's axis is taken as vertical, or gravity as balanced at the rest angle).

@@ -1,5 +1,5 @@
 #pragma once
-// Planar paths parameterized by true arc length s in [0, length()] (issue 2, gen-trajectory).
+// Planar paths parameterized by true arc length s in [0, length()] (gen-trajectory).
 #include <memory>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Polylines through waypoints, their corners blended by arcs (issue 2, polyline).
+// Polylines through waypoints, their corners blended by arcs (gen-trajectory polyline).
 #include <iosfwd>
 #include <string>
 #include <vector>

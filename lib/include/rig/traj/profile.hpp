@@ -1,5 +1,5 @@
 #pragma once
-// Motion profiles along a path: s(t), v(t), a(t) as pieces of constant jerk (issue 2, timing).
+// Motion profiles along a path: s(t), v(t), a(t) as pieces of constant jerk (gen-trajectory's timing flags).
 #include <vector>
 
 namespace rig::traj {

@@ -12,7 +12,7 @@
 
 namespace rig::traj {
 
-//! The output columns, in order (issue 2): world frame, SI.
+//! The output columns, in order: world frame, SI.
 inline constexpr std::array<std::string_view, 11> sample_columns = {"t", "s", "x", "y", "theta", "vx", "vy",
                                                                     "omega", "ax", "ay", "alpha"};
 
