@@ -1,6 +1,7 @@
 #pragma once
 // hal: an external pose measurement (an ideal sensor in simulation, or a tracking system).
 #include "rigfw/planar_state.hpp"
+#include "righal/sample_source.hpp"
 
 namespace righal {
 
@@ -10,14 +11,8 @@ struct PoseSample {
   rigfw::PlanarState<S> state;
 };
 
+//! read(): the latest measurement; false when none is available.
 template <class S>
-class PoseSource {
- public:
-  //! The latest measurement; false when none is available.
-  virtual bool read(PoseSample<S>& sample) = 0;
-
- protected:
-  ~PoseSource() = default;
-};
+using PoseSource = SampleSource<PoseSample<S>>;
 
 } // namespace righal

@@ -1,5 +1,6 @@
 #pragma once
 // hal: an inertial measurement unit (MPU-9250 over I2C on the Airsat board).
+#include "righal/sample_source.hpp"
 
 namespace righal {
 
@@ -9,14 +10,8 @@ struct ImuSample {
   S accel_m_s2[3] = {};   //!< specific force, body frame (+g along z at rest)
 };
 
+//! read(): the latest sample; false when the sensor did not answer.
 template <class S>
-class Imu {
- public:
-  //! The latest sample; false when the sensor did not answer.
-  virtual bool read(ImuSample<S>& sample) = 0;
-
- protected:
-  ~Imu() = default;
-};
+using Imu = SampleSource<ImuSample<S>>;
 
 } // namespace righal

@@ -59,25 +59,21 @@ struct MotorDriver final : righal::MotorDriver<S> {
   }
 };
 
-template <class S>
-struct Imu final : righal::Imu<S> {
-  righal::ImuSample<S> sample;
+//! A polled sensor whose next sample (and whether it answers) the host sets.
+template <class Sample>
+struct HeldSample final : righal::SampleSource<Sample> {
+  Sample sample;
   bool available = true;
-  bool read(righal::ImuSample<S>& s) override {
+  bool read(Sample& s) override {
     s = sample;
     return available;
   }
 };
 
 template <class S>
-struct PoseSource final : righal::PoseSource<S> {
-  righal::PoseSample<S> sample;
-  bool available = true;
-  bool read(righal::PoseSample<S>& s) override {
-    s = sample;
-    return available;
-  }
-};
+using Imu = HeldSample<righal::ImuSample<S>>;
+template <class S>
+using PoseSource = HeldSample<righal::PoseSample<S>>;
 
 //! The stored trajectory, answered by a host-side source (in sim-run: the streamed reference CSV).
 template <class S>
