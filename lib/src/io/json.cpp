@@ -21,7 +21,9 @@ namespace {
 // line and column (from 1) of a byte offset in text
 Where place_of(std::string_view text, std::size_t byte, const std::string& name) {
   Where w{name, 1, 1};
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+  // a byte-order mark takes no column (as the scanner below counts)
+  const std::size_t start = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  for (std::size_t i = start; i < byte && i < text.size(); ++i) {
     if (text[i] == '\n') {
       ++w.line;
       w.col = 1;
@@ -51,6 +53,10 @@ void put_utf8(std::string& out, std::uint32_t c) {
   }
 }
 
+// How deep arrays and objects may nest in a document: far beyond any model or problem, and
+// shallow enough that the scan's recursion and its paths stay small.
+constexpr int max_depth = 256;
+
 // one pass over text that nlohmann has accepted (RFC 8259), so only the places need finding
 class Scanner {
  public:
@@ -58,12 +64,14 @@ class Scanner {
     if (t_.substr(0, 3) == "\xEF\xBB\xBF") i_ = 3; // nlohmann skips a byte-order mark
   }
 
-  Place value(const std::string& path) {
+  Place value(const std::string& path, int depth = 0) {
     space();
     Place p;
     p.line = line_;
     p.col = col_;
     const char c = t_[i_];
+    if ((c == '{' || c == '[') && depth >= max_depth)
+      fail_data(fmt::format("arrays and objects nested too deeply: expected at most {} levels", max_depth), Where{name_, line_, col_});
     if (c == '{') {
       next();
       space();
@@ -77,7 +85,7 @@ class Scanner {
                       Where{name_, key.line, key.col});
         space();
         next(); // ':'
-        p.items.push_back(value(path + "/" + key.text));
+        p.items.push_back(value(path + "/" + key.text, depth + 1));
         p.keys.push_back(std::move(key));
         space();
         if (t_[i_] == ',') next();
@@ -90,7 +98,7 @@ class Scanner {
         space();
         // a path for what may hold keys; a long array of numbers needs none
         const bool nested = t_[i_] == '{' || t_[i_] == '[';
-        p.items.push_back(value(nested ? fmt::format("{}/{}", path, n) : std::string()));
+        p.items.push_back(value(nested ? fmt::format("{}/{}", path, n) : std::string(), depth + 1));
         space();
         if (t_[i_] == ',') next();
       }

@@ -53,8 +53,6 @@ rigfw::LqiGains<double> read_gains(const io::Document& doc, double control_perio
 }
 
 rigfw::LqiGains<double> load_gains(const std::string& path, double control_period_s) {
-  // "-": the gains come on standard input (the caller has made sure the reference does not)
-  if (path == "-") return read_gains(io::read_json(std::cin, "<stdin>"), control_period_s);
   return read_gains(io::load_json(path), control_period_s);
 }
 

@@ -15,18 +15,9 @@ namespace rig::sim {
 
 namespace {
 
-bool is_stdout(const std::string& path) { return path.empty() || path == "-"; }
-
-// the summary and the log must not land in one file
+// the summary and the log must not land in one file (the rules of sim-run airsat; no input here)
 void check_outputs(const JointRunOptions& o) {
-  if (o.summary.empty()) return;
-  if (is_stdout(o.output)) {
-    check_run_streams("", "", o.summary); // refuses "-" and the file standard output writes to
-    return;
-  }
-  std::error_code ec;
-  if (o.summary == o.output || (o.summary != "-" && std::filesystem::equivalent(o.summary, o.output, ec)))
-    fail_usage(fmt::format("--summary {}: that is the log's file (-o); give the summary a file of its own", io::clip_text(o.summary, 100)));
+  if (!o.summary.empty()) check_run_streams("", "", o.summary, o.output);
 }
 
 } // namespace
@@ -37,7 +28,7 @@ int sim_run_joint(const JointRunOptions& o, const io::Streams& streams) {
   const JointSettings settings = joint_settings(m, o);
   // outputs open before any work: a directory or a file that may not be written fails here
   std::optional<io::Output> log_file, summary_file;
-  if (!is_stdout(o.output)) log_file.emplace(o.output);
+  if (!o.output.empty() && o.output != "-") log_file.emplace(o.output);
   if (!o.summary.empty() && o.summary != "-") summary_file.emplace(o.summary);
   std::ostream& log = log_file ? log_file->stream() : streams.out;
   const JointSummary sum = run_joint(m, settings, log, streams.provenance);

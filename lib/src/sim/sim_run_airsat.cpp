@@ -19,8 +19,10 @@ int sim_run_airsat(const AirsatRunOptions& o, const io::Streams& streams) {
 
   // the board's gains are checked against the model's control period
   const AirsatModel model = load_airsat_model(o.model);
-  const auto gains = o.gains == "-" ? read_gains(io::read_json(streams.in, "<stdin>"), model.control_period_s)
-                                    : load_gains(o.gains, model.control_period_s);
+  const auto gains = [&] {
+    io::Input g(o.gains, streams.in); // "-": the job's input (check_run_streams made sure the reference is not)
+    return read_gains(io::read_json(g.stream(), g.name()), model.control_period_s);
+  }();
   const Scenario scenario = o.scenario.empty() ? Scenario{} : load_scenario(o.scenario);
 
   // the whole reference, every row checked, before the log's first byte

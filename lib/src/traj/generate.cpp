@@ -4,6 +4,7 @@
 #include <cmath>
 #include <istream>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -156,10 +157,11 @@ int generate(const GenTrajectoryOptions& o, std::istream& in, const std::string&
 }
 
 int gen_trajectory(const GenTrajectoryOptions& o, const io::Streams& streams) {
-  // waypoints come on the input only for a polyline without points
-  io::Input in(o.shape == Shape::polyline && o.points.empty() ? o.input : std::string("-"), streams.in);
+  // waypoints come on the input only for a polyline without points; no other shape touches it
+  std::optional<io::Input> in;
+  if (o.shape == Shape::polyline && o.points.empty()) in.emplace(o.input, streams.in);
   io::Output out(o.output, streams.out);
-  generate(o, in.stream(), in.name(), out.stream(), streams.provenance);
+  generate(o, in ? in->stream() : streams.in, in ? in->name() : std::string("<stdin>"), out.stream(), streams.provenance);
   out.commit();
   return 0;
 }

@@ -150,3 +150,16 @@ TEST_CASE("json writer: matrices one row per line, or every item on its own line
   CHECK(io::round_digits(2.0 / 3.0, 3) == 0.667);
   CHECK(io::round_digits(2.0 / 3.0, 0) == 2.0 / 3.0);
 }
+
+TEST_CASE("a byte-order mark takes no column in a syntax error's place") {
+  const auto where = [](const std::string& text) {
+    try {
+      (void)rig::io::parse_json(text, "d.json");
+    } catch (const rig::Error& e) {
+      return e.diagnostic("t");
+    }
+    return std::string("accepted");
+  };
+  CHECK(where("{\"A\": 1 x}").find("d.json:1:9:") != std::string::npos);
+  CHECK(where("\xEF\xBB\xBF{\"A\": 1 x}").find("d.json:1:9:") != std::string::npos);
+}
