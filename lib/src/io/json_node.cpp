@@ -54,12 +54,12 @@ Where Node::where() const {
   return Where{doc_->name, place_->line, place_->col};
 }
 
-void Node::fail(std::string_view what) const { fail_data(fmt::format("{}: {}", path_.empty() ? "/" : path_, what), Where{doc_->name}); }
+void Node::fail(std::string_view what) const { fail_data(fmt::format("{}: {}", path_.empty() ? "/" : path_, what), where()); }
 
 void Node::refuse(std::string_view expectation) const {
   // a number as the diagnostics print numbers (5, not 5.0); anything else as its JSON text
   const std::string value = is_number() ? fmt::format("{}", value_->get<double>()) : value_->dump();
-  fail_data(fmt::format("{} is {}: {}", path_.empty() ? "/" : path_, value, expectation), Where{doc_->name});
+  fail_data(fmt::format("{} is {}: {}", path_.empty() ? "/" : path_, value, expectation), where());
 }
 
 const Node& Node::keys(std::initializer_list<std::string_view> known) const {

@@ -149,7 +149,7 @@ TEST_CASE("a design document: duplicate and unknown keys refused at their line:c
             .find("d.json:2:34: /plant: duplicate key \"A\": it was given at 2:11 already") != std::string::npos);
   // a value is named by its path
   CHECK(design_error("{\"schema\": \"rig.design/1\", \"plant\": " + plant + ", \"weights\": {\"Q\": [1, 1], \"R\": [1]}, \"dt\": -1}") ==
-        "lqi-gains: d.json: /dt is -1: expected a positive sample period in seconds, or null");
+        "lqi-gains: d.json:1:121: /dt is -1: expected a positive sample period in seconds, or null");
 }
 
 TEST_CASE("plant documents: each shape by its schema, the former rig.model/1 by its name, strictly") {
@@ -182,7 +182,7 @@ TEST_CASE("plant documents: each shape by its schema, the former rig.model/1 by 
   // a bare document of matrices is a plant too, but not a discrete one (c2d's output)
   CHECK(plant_error(R"({"A": [[0]], "B": [[1]]})").empty());
   CHECK(plant_error(R"({"schema": "rig.lti/1", "A": [[1]], "B": [[0.1]], "dt": 0.1})") ==
-        "lqi-gains: " + (dir / "p.json").string() + ": /dt is 0.1: expected a continuous plant (no dt); a discrete design takes the design's dt");
+        "lqi-gains: " + (dir / "p.json").string() + ":1:57: /dt is 0.1: expected a continuous plant (no dt); a discrete design takes the design's dt");
   CHECK(plant_error(R"({"A": [[0]], "B": [[1]], "D": [[0, 0]]})").find("/D/0: expected 1 numbers in a row, got 2") != std::string::npos);
   fs::remove_all(dir);
 }

@@ -35,13 +35,13 @@ TEST_CASE("json: schema and matrices checked with their paths") {
   CHECK(A(1, 0) == 3.0);
   CHECK(root.at("s").matrix()(0, 0) == 5.0);
   CHECK(root.at("v").vector(3)(2) == 3.0);
-  CHECK(error_of([&] { (void)root.at("A").matrix(3, 2); }) == "prog: m.json: /A: expected 3 rows of 2 numbers, got 2 rows");
-  CHECK(error_of([&] { (void)root.at("bad").matrix(); }) == "prog: m.json: /bad/1: expected a row of 1 numbers, got an array of 2");
-  CHECK(error_of([&] { (void)root.at("Q"); }) == "prog: m.json: /: missing member \"Q\"");
-  CHECK(error_of([&] { (void)root.at("v").vector(2); }) == "prog: m.json: /v: expected 2 numbers, got 3");
+  CHECK(error_of([&] { (void)root.at("A").matrix(3, 2); }) == "prog: m.json:1:28: /A: expected 3 rows of 2 numbers, got 2 rows");
+  CHECK(error_of([&] { (void)root.at("bad").matrix(); }) == "prog: m.json:1:71: /bad/1: expected a row of 1 numbers, got an array of 2");
+  CHECK(error_of([&] { (void)root.at("Q"); }) == "prog: m.json:1:1: /: missing member \"Q\"");
+  CHECK(error_of([&] { (void)root.at("v").vector(2); }) == "prog: m.json:1:46: /v: expected 2 numbers, got 3");
   CHECK(error_of([&] { (void)root.at("A")[0][1].positive(); }).empty());
-  CHECK(error_of([&] { (void)root.at("s").in_range(0, 4); }) == "prog: m.json: /s is 5: expected a value in [0, 4]");
-  CHECK(error_of([&] { (void)root.at("v").string(); }) == "prog: m.json: /v: expected a string, got an array of 3");
+  CHECK(error_of([&] { (void)root.at("s").in_range(0, 4); }) == "prog: m.json:1:58: /s is 5: expected a value in [0, 4]");
+  CHECK(error_of([&] { (void)root.at("v").string(); }) == "prog: m.json:1:46: /v: expected a string, got an array of 3");
 }
 
 TEST_CASE("json: a missing file exits 66") {
@@ -113,12 +113,12 @@ TEST_CASE("json: nodes read optional members, strings, booleans and items with t
   CHECK(r.optional<std::string>("n", "") == "joint");
   CHECK(r.optional("missing", 2.5) == 2.5);
   CHECK(r.optional("on", false));
-  CHECK(error_of([&] { (void)r.optional("n", 1.0); }) == "prog: o.json: /n: expected a number, got a string");
+  CHECK(error_of([&] { (void)r.optional("n", 1.0); }) == "prog: o.json:1:7: /n: expected a number, got a string");
   const auto xs = r.at("xs").items(2, "points");
   CHECK(xs[1].at("v").number() == -2);
-  CHECK(error_of([&] { (void)xs[1].at("v").positive(); }) == "prog: o.json: /xs/1/v is -2: expected a positive number");
-  CHECK(error_of([&] { (void)r.at("xs").items(3, "points"); }) == "prog: o.json: /xs: expected 3 points, got 2");
-  CHECK(error_of([&] { (void)r.at("names").strings(); }) == "prog: o.json: /names/1: expected a string, got a number");
+  CHECK(error_of([&] { (void)xs[1].at("v").positive(); }) == "prog: o.json:1:51: /xs/1/v is -2: expected a positive number");
+  CHECK(error_of([&] { (void)r.at("xs").items(3, "points"); }) == "prog: o.json:1:34: /xs: expected 3 points, got 2");
+  CHECK(error_of([&] { (void)r.at("names").strings(); }) == "prog: o.json:1:72: /names/1: expected a string, got a number");
   CHECK(xs[1].where().str() == "o.json:1:45");
   const auto members = r.members();
   REQUIRE(members.size() == 4);
