@@ -152,6 +152,23 @@ Plant load_plant(const std::string& name_or_path) {
 
 void check_airsat_model_sections(const Node& root) {
   root.keys({"name", "body", "limits", "thruster", "valve", "gas", "feet", "wheel", "motor", "driver", "board", "envelope", "imu", "tracker"});
+  // each section's keys (the body's are read_airsat_body's; the limits are for people and for
+  // Bryson's rule in airsat-lqi.json)
+  const auto section = [&](std::string_view name, std::initializer_list<std::string_view> keys) {
+    if (root.has(name)) root.at(name).keys(keys);
+  };
+  section("limits", {"force_max_N", "torque_max_Nm"});
+  section("thruster", {"throat_diameter_m", "nozzles_per_valve", "gas_temperature_K", "gamma", "gas_constant_J_per_kgK", "ambient_pressure_Pa"});
+  section("valve", {"pwm_period_s", "min_duty", "max_duty", "filter_time_constant_s", "pwm_counts"});
+  section("gas", {"tank_volume_m3", "tank_pressure_Pa", "thruster_regulator_Pa", "bearing_regulator_Pa", "bearings", "bearing_flow_l_per_min_anr", "bearing_load_N", "bearing_reference_gauge_Pa", "anr_density_kg_per_m3"});
+  section("feet", {"friction_coefficient", "radius_m"});
+  section("wheel", {"disk_diameter_m", "disk_thickness_m", "density_kg_per_m3", "disk_inertia_kgm2"});
+  section("motor", {"torque_constant_Nm_per_A", "voltage_constant_V_per_rad_s", "resistance_ohm", "inductance_H", "rotor_inertia_kgm2", "friction_Nm_per_rad_s", "nominal_torque_Nm", "supply_V"});
+  section("driver", {"input_full_scale_V", "speed_full_scale_rad_s", "min_command_V", "min_speed_rad_s", "speed_gain_V_per_rad_s", "current_limit_A", "min_speed_keeps_direction"});
+  section("board", {"control_period_s", "countdown_s", "wheel_accel_max_rad_s2", "duty_max", "cutoff_torque_Nm", "cutoff_omega_error_rad_s", "mahony_kp", "mahony_ki", "wheel_integrates_ramped_speed"});
+  section("envelope", {"position_error_m", "speed_m_s", "omega_rad_s", "wheel_speed_rad_s"});
+  section("imu", {"gyro_noise_rad_s_per_sqrt_Hz", "gyro_bias_rad_s", "accel_noise_m_s2_per_sqrt_Hz", "accel_bias_m_s2", "gravity_m_s2"});
+  section("tracker", {"position_noise_m", "heading_noise_rad", "velocity_noise_m_s", "omega_noise_rad_s", "latency_s"});
 }
 
 AirsatBody read_airsat_body(const Node& body) {

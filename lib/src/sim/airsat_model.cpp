@@ -13,45 +13,28 @@
 
 namespace rig::sim {
 
-namespace {
-
-// a section of the model, its keys checked
-io::Node section(const io::Node& root, std::string_view name, std::initializer_list<std::string_view> keys) {
-  io::Node s = root.at(name);
-  s.keys(keys);
-  return s;
-}
-
-} // namespace
-
 AirsatModel load_airsat_model(const std::string& name_or_path) {
   const io::Document doc = io::load_json(io::find_data(name_or_path, io::DataKind::model).string());
   (void)io::accept_schema(doc, {"rig.airsat-model/1", "rig.model/1"});
   const io::Node root = doc.root();
-  control::check_airsat_model_sections(root);
+  control::check_airsat_model_sections(root); // every section's keys
   const double inf = HUGE_VAL;
   AirsatModel m;
   // the body is the plant's too (control::read_airsat_body)
   const control::AirsatBody body = control::read_airsat_body(root.at("body"));
   m.mass_kg = body.mass_kg;
   m.inertia_kgm2 = body.inertia_kgm2;
-  // the thesis's actuator limits, for people and for Bryson's rule in airsat-lqi.json
-  section(root, "limits", {"force_max_N", "torque_max_Nm"});
-  const io::Node thruster = section(root, "thruster", {"throat_diameter_m", "nozzles_per_valve", "gas_temperature_K", "gamma", "gas_constant_J_per_kgK", "ambient_pressure_Pa"});
-  const io::Node valve = section(root, "valve", {"pwm_period_s", "min_duty", "max_duty", "filter_time_constant_s", "pwm_counts"});
-  const io::Node gas = section(root, "gas", {"tank_volume_m3", "tank_pressure_Pa", "thruster_regulator_Pa", "bearing_regulator_Pa", "bearings",
-                                             "bearing_flow_l_per_min_anr", "bearing_load_N", "bearing_reference_gauge_Pa", "anr_density_kg_per_m3"});
-  const io::Node feet = section(root, "feet", {"friction_coefficient", "radius_m"});
-  const io::Node wheel = section(root, "wheel", {"disk_diameter_m", "disk_thickness_m", "density_kg_per_m3", "disk_inertia_kgm2"});
-  const io::Node motor = section(root, "motor", {"torque_constant_Nm_per_A", "voltage_constant_V_per_rad_s", "resistance_ohm", "inductance_H",
-                                                 "rotor_inertia_kgm2", "friction_Nm_per_rad_s", "nominal_torque_Nm", "supply_V"});
-  const io::Node driver = section(root, "driver", {"input_full_scale_V", "speed_full_scale_rad_s", "min_command_V", "min_speed_rad_s",
-                                                   "speed_gain_V_per_rad_s", "current_limit_A", "min_speed_keeps_direction"});
-  const io::Node board = section(root, "board", {"control_period_s", "countdown_s", "wheel_accel_max_rad_s2", "duty_max", "cutoff_torque_Nm",
-                                                 "cutoff_omega_error_rad_s", "mahony_kp", "mahony_ki", "wheel_integrates_ramped_speed"});
-  const io::Node envelope = section(root, "envelope", {"position_error_m", "speed_m_s", "omega_rad_s", "wheel_speed_rad_s"});
-  const io::Node imu = section(root, "imu", {"gyro_noise_rad_s_per_sqrt_Hz", "gyro_bias_rad_s", "accel_noise_m_s2_per_sqrt_Hz", "accel_bias_m_s2", "gravity_m_s2"});
-  const io::Node tracker = section(root, "tracker", {"position_noise_m", "heading_noise_rad", "velocity_noise_m_s", "omega_noise_rad_s", "latency_s"});
+  const io::Node thruster = root.at("thruster");
+  const io::Node valve = root.at("valve");
+  const io::Node gas = root.at("gas");
+  const io::Node feet = root.at("feet");
+  const io::Node wheel = root.at("wheel");
+  const io::Node motor = root.at("motor");
+  const io::Node driver = root.at("driver");
+  const io::Node board = root.at("board");
+  const io::Node envelope = root.at("envelope");
+  const io::Node imu = root.at("imu");
+  const io::Node tracker = root.at("tracker");
   m.throat_diameter_m = thruster.at("throat_diameter_m").in_range(1e-6, 1);
   m.nozzles_per_valve = thruster.at("nozzles_per_valve").in_range(0, 16);
   m.gas_temperature_K = thruster.at("gas_temperature_K").in_range(1, 2000);

@@ -166,3 +166,20 @@ TEST_CASE("every document type: a duplicate key and an unknown key are refused a
     }
   }
 }
+
+TEST_CASE("the Airsat model's nested sections are checked alike by the simulator and by lqi-gains --plant") {
+  TempDir dir;
+  std::string text = shipped("airsat", rig::io::DataKind::model);
+  const std::string motor = "\"motor\": {";
+  const auto at = text.find(motor);
+  REQUIRE(at != std::string::npos);
+  text.insert(at + motor.size(), "\n    \"zzunknown\": 1,");
+  const fs::path file = dir.path / "doc.json";
+  std::ofstream(file) << text;
+  for (const Kind& k : kinds()) {
+    if (k.what.rfind("airsat", 0) != 0) continue;
+    CAPTURE(k.what);
+    const std::string msg = refusal(k, file);
+    CHECK_MESSAGE(msg.find("/motor: unknown key \"zzunknown\"") != std::string::npos, msg);
+  }
+}
