@@ -1,9 +1,9 @@
-// Shortest round-trip text of a double, fast. Whole numbers (flags, counts, most of a table's
-// integers) are written here, eight digits at a time with 32-bit arithmetic and a two-digit
-// table; every other number goes through fmt's compiled "{}" (fmt/compile.h, public), so its
-// text is fmt::format("{}")'s by construction. std::to_chars gives the same digits but is slower
-// (GCC 12: bench-csv-cat of bench/csv-io.sh took about a third longer with it; with the
-// compiled format it is within the run-to-run spread of the former direct Dragonbox call).
+// Shortest round-trip text of a double, fast. The digits are the shortest that read back to the
+// same double, the nearest to it where several are as short (shortest_digits.cpp, Schubfach: the
+// digits fmt's Dragonbox gives fmt::format("{}")); the layout follows fmt's general format: fixed
+// notation for decimal exponents in [-4, 16), else d.ddde+XX. Whole numbers (flags, counts, most
+// of a table's integers) skip the digit search. Digits are written eight at a time with 32-bit
+// arithmetic and a two-digit table, and there is no format-spec machinery to consult.
 // tests/unit/io/number_text_test.cpp holds it to fmt::format("{}") on millions of values.
 #include "rig/io/number_text.hpp"
 
@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include <fmt/compile.h>
+#include "shortest_digits.hpp"
 
 namespace rig::io {
 
@@ -84,16 +84,60 @@ char* write_shortest(char* out, double value) noexcept {
     *out++ = '-';
     value = -value;
   }
-  // whole numbers (flags, counts, most of a table's integers) without the general path
+  // whole numbers (flags, counts, most of a table's integers) without the digit search
   if (value < 1e15 && value == std::trunc(value)) {
     const auto n = static_cast<std::uint64_t>(value);
     const int size = count_digits(n);
     write_digits(out, n, size);
     return out + size;
   }
-  // the rest through fmt's compiled "{}": its shortest round-trip digits in its general layout,
-  // by the public API (the format string is parsed at compile time)
-  return fmt::format_to(out, FMT_COMPILE("{}"), value);
+  const Decimal dec = shortest_decimal(value);
+  const std::uint64_t significand = dec.significand;
+  const int size = count_digits(significand);
+  const int exp10 = dec.exponent + size - 1; // of the first digit
+  // the digits go straight where they belong (small fixed moves instead of copies)
+  if (exp10 < -4 || exp10 >= 16) {
+    // d[.ddd]e+XX, at least two exponent digits: the digits at out + 1, the first moved ahead of the point
+    write_digits(out + 1, significand, size);
+    out[0] = out[1];
+    if (size > 1) {
+      out[1] = '.';
+      out += size + 1;
+    } else {
+      out += 1;
+    }
+    *out++ = 'e';
+    int e = exp10;
+    *out++ = e < 0 ? '-' : '+';
+    if (e < 0) e = -e;
+    if (e >= 100) {
+      *out++ = static_cast<char>('0' + e / 100);
+      e %= 100;
+    }
+    write2(out, static_cast<std::uint32_t>(e));
+    return out + 2;
+  }
+  if (dec.exponent >= 0) {
+    // 1234e12 -> 1234000000000000
+    write_digits(out, significand, size);
+    out += size;
+    for (int i = 0; i < dec.exponent; ++i) *out++ = '0';
+    return out;
+  }
+  if (exp10 >= 0) {
+    // 1234e-2 -> 12.34: the digits at out + 1, the whole part moved ahead of the point
+    write_digits(out + 1, significand, size);
+    const int whole = exp10 + 1;
+    for (int i = 0; i < whole; ++i) out[i] = out[i + 1];
+    out[whole] = '.';
+    return out + size + 1;
+  }
+  // 1234e-6 -> 0.001234 (at most four zeros after the point)
+  *out++ = '0';
+  *out++ = '.';
+  for (int i = 0; i < -exp10 - 1; ++i) *out++ = '0';
+  write_digits(out, significand, size);
+  return out + size;
 }
 
 } // namespace rig::io

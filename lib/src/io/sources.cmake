@@ -2,6 +2,7 @@ target_sources(rig PRIVATE
   src/io/error.cpp
   src/io/csv_reader.cpp
   src/io/number_text.cpp
+  src/io/shortest_digits.cpp
   src/io/csv_writer.cpp
   src/io/table.cpp
   src/io/json.cpp
