@@ -33,7 +33,7 @@ struct Pow10 {
 
 #include "shortest_digits_table.inc"
 
-using u128 = unsigned __int128;
+__extension__ typedef unsigned __int128 u128; // GCC and Clang; -Wpedantic knows it as an extension
 
 inline int floor_log10_pow2(int q) { return (q * log10_pow2_mul + log10_pow2_add) >> 20; }
 inline int floor_log10_three_quarters_pow2(int q) { return (q * log10_34_pow2_mul + log10_34_pow2_add) >> 20; }
