@@ -6,6 +6,7 @@
 
 #include "rig/cli/traj_flags.hpp"
 #include "rig/io/error.hpp"
+#include "support/usage_error.hpp"
 
 using namespace rig::cli;
 using rig::traj::Format;
@@ -13,18 +14,7 @@ using rig::traj::HeadingSpec;
 using rig::traj::Shape;
 using rig::traj::Vec2;
 
-namespace {
-std::string usage_message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const rig::Error& e) {
-    CHECK(e.code() == rig::Exit::usage);
-    return e.message();
-  }
-  FAIL("no error");
-  return {};
-}
-} // namespace
+using rig::test::usage_message;
 
 TEST_CASE("parse_point reads X,Y") {
   CHECK(parse_point("1.5,-2", "--to") == Vec2(1.5, -2));

@@ -5,6 +5,7 @@
 
 #include "rig/io/error.hpp"
 #include "rig/traj/generate.hpp"
+#include "support/usage_error.hpp"
 
 using namespace rig::traj;
 
@@ -59,18 +60,7 @@ TEST_CASE("bad input: exit 2 or 65 and nothing written") {
   CHECK(run(shape(Shape::hold)).first == rig::Exit::usage);
 }
 
-namespace {
-std::string usage_message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const rig::Error& e) {
-    CHECK(e.code() == rig::Exit::usage);
-    return e.message();
-  }
-  FAIL("no error");
-  return {};
-}
-} // namespace
+using rig::test::usage_message;
 
 TEST_CASE("--points and a waypoint file both given: a usage error naming the file; the points alone make the path") {
   GenTrajectoryOptions o = shape(Shape::polyline);
