@@ -19,6 +19,8 @@ table71 1 > "$work/t71-rad.json"
 table71 3282.806350011744 > "$work/t71-deg.json"
 "$bin/lqi-gains" design airsat-lqi > "$work/A.json"
 "$bin/lqi-gains" design airsat-lqi --integral-scale 1e-4 > "$work/A4.json"
+"$bin/lqi-gains" design airsat-lqi-hold > "$work/H.json"
+"$bin/lqi-gains" design airsat-lqi-hold --integral-scale 1e-4 > "$work/H4.json"
 "$bin/lqi-gains" design "$work/t71-rad.json" > "$work/T.json"
 "$bin/lqi-gains" design "$work/t71-deg.json" > "$work/Td.json"
 # the figures of one log: cycle before the push, heading from 30 s after it to the end
@@ -38,7 +40,8 @@ PY
 }
 echo "| gains | cycle before, rad/s | mean abs heading after, deg | max, deg | peak omega after, rad/s |"
 echo "|---|---|---|---|---|"
-for g in "A:Appendix A, as solved" "A4:Appendix A, integral x 1e-4" "T:Table 7.1, eps_theta 1 rad" "Td:Table 7.1, eps_theta 1 deg"; do
+for g in "H:Appendix A zero hold, as solved" "H4:Appendix A zero hold, integral x 1e-4" \
+  "A:Appendix A trajectories, as solved" "A4:Appendix A trajectories, integral x 1e-4" "T:Table 7.1, eps_theta 1 rad" "Td:Table 7.1, eps_theta 1 deg"; do
   "$bin/sim-run" airsat --model "$model" --gains "$work/${g%%:*}.json" --scenario chapter7 < "$work/hold.csv" > "$work/run.csv"
   printf '| %s ' "${g#*:}"; figures "$work/run.csv"
 done

@@ -1,6 +1,7 @@
-// Issue 11, thesis 7.2.2: the push on the zero-heading hold. The cycle before the push and the
-// return after it under the chosen reading of 5.1.3 (the torque integrates from the ramped speed)
-// and of 7.2.1 (at minimum speed the motor keeps its direction), and what the other readings do.
+// Thesis 7.2.2: the push on the zero-heading hold. The cycle before the push and the return after
+// it under the chosen reading of 5.1.3 (the torque integrates from the ramped speed) and of 7.2.1
+// (at minimum speed the motor keeps its direction), with Appendix A's two weight sets (for
+// trajectories and for holding zero) and Table 7.1's, and what the other readings do.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -59,7 +60,7 @@ double slow_heading_rate(const rigfw::LqiGains<double>& g, double inertia) {
 
 } // namespace
 
-TEST_CASE("chapter 7 push, Appendix A's weights: the cycle before, no wind-up after, the return at the design's rate") {
+TEST_CASE("chapter 7 push, Appendix A's trajectory weights: the cycle before, no wind-up after, the return at the design's rate") {
   const rig::sim::AirsatModel m = rig::sim::load_airsat_model("airsat");
   const rig::sim::Scenario sc = rig::sim::load_scenario("chapter7");
   const Push push = push_of(sc);
@@ -81,6 +82,30 @@ TEST_CASE("chapter 7 push, Appendix A's weights: the cycle before, no wind-up af
     const auto at = [&](double ts) { return std::abs(e[static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), ts) - t.begin())]); };
     const double rate = std::log(at(push.t1 + 40) / at(run_s)) / (run_s - push.t1 - 40);
     CHECK(rate == doctest::Approx(slow_heading_rate(g, m.inertia_kgm2)).epsilon(0.15));
+  }
+}
+
+TEST_CASE("chapter 7 push, Appendix A's zero-hold weights: the cycle before, the heading back in its band") {
+  // the weights Appendix A's listing gives for holding zero (lines 260-262), as solved and with
+  // the board's 1/10000 integral scale: the test the issue asks of Appendix A's weights
+  const rig::sim::AirsatModel m = rig::sim::load_airsat_model("airsat");
+  const rig::sim::Scenario sc = rig::sim::load_scenario("chapter7");
+  const Push push = push_of(sc);
+  for (const double scale : {1.0, 1e-4}) {
+    CAPTURE(scale);
+    const auto g = rig::test::thesis_hold_gains(scale);
+    const auto r = run_sim(m, g, rig::test::hold_zero(run_s), sc);
+    const Window before = window(r, "omega", 8, push.t0);
+    CHECK(before.max_abs > 0.01);
+    CHECK(before.max_abs < 0.035);
+    // the push moves it well out of the band first (the wheel's ramp takes seconds to stop it)
+    CHECK(window(r, "e_theta", push.t0, push.t1 + 10).max_abs > 5 * deg);
+    // from 30 s after the push to the end of the 120 s run: mean under 1 degree, maximum under 2
+    const Window after = window(r, "e_theta", push.t1 + 30, run_s + 3);
+    CHECK(after.mean_abs < 1 * deg);
+    CHECK(after.max_abs < 2 * deg);
+    // the heading mode these weights give is fast (seconds), where the trajectory weights' is 69 s
+    CHECK(1 / slow_heading_rate(g, m.inertia_kgm2) < 10);
   }
 }
 

@@ -44,6 +44,10 @@ inline rigfw::LqiGains<double> designed_gains(const std::string& design, std::op
 //! With `integral_scale` 1e-4 they are what the thesis's board ran (Appendix A line 271).
 inline rigfw::LqiGains<double> thesis_gains(double integral_scale = 1.0) { return designed_gains("airsat-lqi", integral_scale); }
 
+//! The weights Appendix A gives for holding zero (share/rig/airsat-lqi-hold.json, lines 260-262),
+//! the reading of chapter 7's zero-heading hold; `integral_scale` as in thesis_gains.
+inline rigfw::LqiGains<double> thesis_hold_gains(double integral_scale = 1.0) { return designed_gains("airsat-lqi-hold", integral_scale); }
+
 //! The experimental tests' design (Table 7.1: Q = 1/eps^2, R = 1/max^2), with epsilon_theta
 //! = 1 rad as the table prints it, or `eps_theta_rad` (7.2.1's text reads 1 degree).
 inline rigfw::LqiGains<double> table71_gains(double eps_theta_rad = 1.0) {
