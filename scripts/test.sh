@@ -10,8 +10,9 @@ bash scripts/setup.sh build
 (cd build && ctest --output-on-failure -j "$jobs")
 
 if [ "${1:-}" != "--fast" ]; then
-  # -O1 keeps Eigen-heavy tests quick under the sanitizers; assertions stay on (no NDEBUG)
-  bash scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" -DRIG_SANITIZE=ON -DRIG_BENCH=OFF
+  # -O1 keeps Eigen-heavy tests quick under the sanitizers; assertions stay on (no NDEBUG);
+  # -g1 (line tables: the sanitizers' reports keep file:line) compiles about a fifth faster than -g
+  bash scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g1 -O1" -DRIG_SANITIZE=ON -DRIG_BENCH=OFF
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   (cd build-asan && ctest --output-on-failure -j "$jobs")
 fi
