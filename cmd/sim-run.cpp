@@ -15,6 +15,7 @@
 #include "rig/sim/joint_run.hpp"
 #include "rig/sim/airsat_serve.hpp"
 #include "rig/sim/sim_run_airsat.hpp"
+#include "rig/sim/summarize.hpp"
 #include "rig/sim/wheel_leg_run.hpp"
 
 namespace {
@@ -22,6 +23,16 @@ namespace {
 using rig::cli::finite_number;
 using rig::cli::integer_between;
 using rig::cli::positive_number;
+
+// every plant's --set: a value of its model or scenario overridden before the document is checked
+void add_set_option(CLI::App& app, std::vector<std::string>& set, std::string_view documents) {
+  app.add_option("--set", set,
+                 fmt::format("override a value of the {} before it is checked: DOCUMENT.PATH=VALUE, PATH dotted (names, array indices); "
+                             "repeatable", documents))
+      ->type_name("PATH=VALUE")
+      ->allow_extra_args(false) // one PATH=VALUE per --set: the next word is the positional input
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
 
 // sim-run airsat's flags
 CLI::App* add_airsat(CLI::App& app, rig::sim::AirsatRunOptions& o, bool& cutoff, rig::sim::AirsatServeOptions& serve, std::string& pace) {
@@ -39,6 +50,7 @@ CLI::App* add_airsat(CLI::App& app, rig::sim::AirsatRunOptions& o, bool& cutoff,
   airsat->add_option("--settle-heading", run.settle_heading_rad, "settle band of the heading error, rad")->check(positive_number())->capture_default_str();
   airsat->add_option("--max-time", run.max_time_s, "refuse a run that would simulate more than S seconds")->check(positive_number())->capture_default_str();
   airsat->add_flag("--cutoff", cutoff, "chapter 7's motor cut-off (overrides the scenario)");
+  add_set_option(*airsat, o.set, "model or the scenario (model.valve.max_duty=0.8, scenario.events.0.torque_Nm=0.07)");
   airsat->add_option("--summary", o.summary, "write a JSON summary of the run to FILE");
   airsat->add_option("-o,--output", o.output, "the log, a CSV (default: stdout); a failed run leaves FILE as it was")->type_name("FILE");
   airsat->add_option("reference", o.reference, "reference CSV (t, x, y, theta, vx, vy, omega); - for stdin")->capture_default_str();
@@ -59,6 +71,7 @@ CLI::App* add_joint(CLI::App& app, rig::sim::JointRunOptions& o) {
   joint->add_option("--release-angle", o.release_angle_rad, "angle the link is released from, rad from the spring's rest (default: the model's)")
       ->check(finite_number());
   joint->add_option("--duration", o.duration_s, "simulated time in s (default: the model's)")->check(positive_number());
+  add_set_option(*joint, o.set, "rig (model.damping_Nms_per_rad.value=0.05)");
   joint->add_option("--dt", o.dt_s, "physics step in s; must divide the sample period")->check(positive_number())->capture_default_str();
   joint->add_option("--summary", o.summary, "write a JSON summary (settle and rise times) to FILE; - for stdout with -o");
   joint->add_option("-o,--output", o.output, "write the log to FILE instead of standard output")->capture_default_str();
@@ -67,6 +80,7 @@ CLI::App* add_joint(CLI::App& app, rig::sim::JointRunOptions& o) {
       "Examples:\n"
       "  sim-run joint > joint.csv\n"
       "  sim-run joint --release-angle 0.2 -o joint.csv --summary -\n"
+      "  sim-run joint --set model.friction_Nm.value=0.01 -o joint.csv --summary -\n"
       "See sim-run(1); exit status: 0 ok, 1 diverged, 2 usage, 65 bad model, 66 missing model, 74 I/O error");
   return joint;
 }
@@ -84,6 +98,7 @@ CLI::App* add_wheel_leg(CLI::App& app, rig::sim::WheelLegRunOptions& o, WheelLeg
       "Examples:\n"
       "  sim-run wheel-leg --path line --from 0,0 --to 4,1 --summary line.json > line.csv\n"
       "  sim-run wheel-leg --path arc --through 0,0 0.75,-0.2077 2,0.5 -o arc.csv\n"
+      "  sim-run wheel-leg --path line --to 4,1 --scenario wheel-leg-push --set scenario.events.0.duration_s=0.3 --summary s.json > l.csv\n"
       "See sim-run(1); exit status: 0 ok, 1 diverged, 2 usage, 65 bad input, 66 missing file, 74 I/O error");
   // the path, and where the robot starts on it
   wl->add_option("--path", o.path, "track a path (section 2.6): line (--from, --to) or arc (--through); without it, a twist table");
@@ -95,6 +110,7 @@ CLI::App* add_wheel_leg(CLI::App& app, rig::sim::WheelLegRunOptions& o, WheelLeg
   wl->add_option("--model", o.model, "robot model (rig.wheel-leg-model/1), by name in share/rig or path")->capture_default_str();
   wl->add_option("--scenario", o.scenario, "scenario (rig.wheel-leg-scenario/1), by name in share/rig/scenarios or path");
   wl->add_option("--summary", o.summary, "write a JSON summary of the run to FILE");
+  add_set_option(*wl, o.set, "model or the scenario (scenario.events.0.duration_s=0.3)");
   wl->add_option("-o,--output", o.output, "the log, a CSV (default: stdout); a failed run leaves FILE as it was")->type_name("FILE");
   wl->add_option("twists", o.input, "without --path: a body-twist table (t, v, vn, omega) or a gen-trajectory pose trajectory; - for stdin")
       ->capture_default_str();
@@ -130,6 +146,19 @@ void wheel_leg_options(const WheelLegFlags& f, rig::sim::WheelLegRunOptions& o) 
   o.start_heading_rad = rad;
 }
 
+// sim-run summarize's arguments: the summaries of a sweep (rig/sim/summarize.hpp)
+CLI::App* add_summarize(CLI::App& app, rig::sim::SummarizeOptions& o) {
+  auto* s = app.add_subcommand("summarize", "a sweep's summaries as one CSV row each: the varied inputs (seed, --set), then the results");
+  s->add_option("summaries", o.summaries, "summary files (--summary of sim-run), one row each in this order")->required()->type_name("SUMMARY.json");
+  rig::cli::add_precision_option(*s, o.precision);
+  s->footer(
+      "Examples:\n"
+      "  sim-run summarize run-1.json run-2.json run-3.json > sweep.csv\n"
+      "  scripts/sweep.sh --seeds 1..8 -o out -- airsat --gains g.json ref.csv   (writes out/sweep.csv)\n"
+      "See sim-run(1), SWEEPS; exit status: 0 ok, 2 usage, 65 a summary of another plant or unreadable, 66 missing file");
+  return s;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -143,6 +172,8 @@ int main(int argc, char** argv) {
         "  sim-run airsat --gains gains.json --summary run.json -o run.csv ref.csv\n"
         "  gen-trajectory hold --duration 60 | sim-run airsat --gains gains.json --scenario chapter7-cutoff > run.csv\n"
         "  sim-run airsat --gains gains.json --serve board ref.csv > run.csv &   (then: bus-send -p board --text start)\n"
+        "  sim-run airsat --gains gains.json --seed 3 --set scenario.events.0.torque_Nm=0.07 --scenario chapter7 --summary s3.json ref.csv > run3.csv\n"
+        "  sim-run summarize s1.json s2.json s3.json > sweep.csv   (a sweep: scripts/sweep.sh, sim-run(1) SWEEPS)\n"
         "See sim-run(1); exit status: 0 ok, 1 diverged, 2 usage, 65 bad input, 66 missing file, 74 I/O error");
     rig::sim::AirsatRunOptions airsat_options;
     bool cutoff = false;
@@ -154,6 +185,8 @@ int main(int argc, char** argv) {
     rig::sim::WheelLegRunOptions wheel_leg;
     WheelLegFlags wheel_leg_flags;
     CLI::App* wheel_leg_app = add_wheel_leg(app, wheel_leg, wheel_leg_flags);
+    rig::sim::SummarizeOptions summarize_options;
+    CLI::App* summarize = add_summarize(app, summarize_options);
     rig::cli::parse(app, argc, argv);
 
     const rig::io::Streams streams{std::cin, std::cout, std::cerr, rig::io::Provenance::of("sim-run", argc, argv)};
@@ -167,6 +200,7 @@ int main(int argc, char** argv) {
       return rig::sim::sim_run_airsat(airsat_options, streams);
     }
     if (joint->parsed()) return rig::sim::sim_run_joint(joint_options, streams);
+    if (summarize->parsed()) return rig::sim::sim_run_summarize(summarize_options, streams);
     if (wheel_leg_app->parsed()) {
       wheel_leg_options(wheel_leg_flags, wheel_leg);
       return rig::sim::sim_run_wheel_leg(wheel_leg, streams);

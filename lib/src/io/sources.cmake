@@ -9,6 +9,7 @@ target_sources(rig PRIVATE
   src/io/provenance.cpp
   src/io/data.cpp
   src/io/json_node.cpp
+  src/io/json_override.cpp
   src/io/json_writer.cpp
   src/io/files.cpp
   src/io/flag_checks.cpp

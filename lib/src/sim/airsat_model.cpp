@@ -131,8 +131,9 @@ constexpr Section sections[] = {
 
 } // namespace
 
-AirsatModel load_airsat_model(const std::string& name_or_path) {
-  const io::Document doc = io::load_data(name_or_path, io::DataKind::model);
+AirsatModel load_airsat_model(const std::string& name_or_path) { return parse_airsat_model(io::load_data(name_or_path, io::DataKind::model)); }
+
+AirsatModel parse_airsat_model(const io::Document& doc) {
   (void)io::accept_schema(doc, {"rig.airsat-model/1", "rig.model/1"});
   const io::Node root = doc.root();
   control::check_airsat_model_sections(root); // every section's keys

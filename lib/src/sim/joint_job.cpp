@@ -5,10 +5,12 @@
 
 #include <fmt/format.h>
 
+#include "rig/io/data.hpp"
 #include "rig/io/error.hpp"
 #include "rig/io/files.hpp"
 #include "rig/io/flag_checks.hpp"
 #include "rig/sim/joint_run.hpp"
+#include "rig/sim/run_inputs.hpp"
 #include "rig/sim/run_streams.hpp"
 
 namespace rig::sim {
@@ -24,7 +26,9 @@ void check_outputs(const JointRunOptions& o) {
 
 int sim_run_joint(const JointRunOptions& o, const io::Streams& streams) {
   check_outputs(o);
-  const JointModel m = load_joint_model(o.model);
+  // the model as read, with its --set overrides, recorded for the summary
+  RunInputs inputs(streams.provenance, o.set, {"model"});
+  const JointModel m = inputs.read("model", o.model, io::find_data(o.model, io::DataKind::model), parse_joint_model);
   const JointSettings settings = joint_settings(m, o);
   // outputs open before any work: a directory or a file that may not be written fails here
   std::optional<io::Output> log_file, summary_file;
@@ -34,7 +38,7 @@ int sim_run_joint(const JointRunOptions& o, const io::Streams& streams) {
   const JointSummary sum = run_joint(m, settings, log, streams.provenance);
   if (log_file) log_file->commit();
   if (!o.summary.empty()) {
-    write_joint_summary(summary_file ? summary_file->stream() : streams.out, sum);
+    write_joint_summary(summary_file ? summary_file->stream() : streams.out, sum, inputs);
     if (summary_file) summary_file->commit();
     else streams.out.flush();
   }

@@ -30,8 +30,10 @@ double marked_value(const io::Node& root, const char* key, double lo, double hi,
 
 } // namespace
 
-JointModel load_joint_model(const std::string& name_or_path) {
-  const io::Document doc = io::load_data(name_or_path, io::DataKind::model, "rig.joint-rig/1");
+JointModel load_joint_model(const std::string& name_or_path) { return parse_joint_model(io::load_data(name_or_path, io::DataKind::model)); }
+
+JointModel parse_joint_model(const io::Document& doc) {
+  io::require_schema(doc, "rig.joint-rig/1");
   const io::Node root = doc.root();
   root.keys({"schema", "name", "stiffness_Nm_per_rad", "damping_Nms_per_rad", "friction_Nm", "link_mass_kg",
              "radius_of_gyration_m", "travel_rad", "release_angle_rad", "sample_period_s", "duration_s",

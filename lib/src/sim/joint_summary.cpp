@@ -8,9 +8,9 @@
 
 namespace rig::sim {
 
-void write_joint_summary(std::ostream& out, const JointSummary& s) {
+void write_joint_summary(std::ostream& out, const JointSummary& s, const RunInputs& inputs) {
   const auto or_null = [](const std::optional<double>& v) { return v ? io::Json(*v) : io::Json(nullptr); };
-  io::Json j = summary_document("rig.joint-summary/1", "joint");
+  io::Json j = summary_document("rig.joint-summary/1", "joint", inputs);
   j["model"] = s.model;
   j["inertia_kgm2"] = s.inertia_kgm2;
   j["release_angle_rad"] = s.release_angle_rad;

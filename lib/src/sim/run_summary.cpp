@@ -7,8 +7,8 @@
 
 namespace rig::sim {
 
-void write_summary(std::ostream& out, const RunSummary& s) {
-  io::Json j = summary_document("rig.sim-summary/1", "airsat");
+void write_summary(std::ostream& out, const RunSummary& s, const RunInputs& inputs) {
+  io::Json j = summary_document("rig.sim-summary/1", "airsat", inputs);
   j["scenario"] = s.scenario;
   j["duration_s"] = s.duration_s;
   j["running_s"] = s.running_s;

@@ -168,11 +168,15 @@ std::string current_name(const std::string& name) {
 
 } // namespace
 
-Scenario load_scenario(const std::string& name_or_path) {
+std::filesystem::path find_scenario(const std::string& name_or_path) {
   // a file as given, else share/rig/scenarios/NAME.json (io::find_data)
   std::error_code ec;
   const bool file = std::filesystem::is_regular_file(name_or_path, ec);
-  return parse(io::load_data(file ? name_or_path : current_name(name_or_path), io::DataKind::scenario));
+  return io::find_data(file ? name_or_path : current_name(name_or_path), io::DataKind::scenario);
 }
+
+Scenario load_scenario(const std::string& name_or_path) { return parse(io::load_json(find_scenario(name_or_path).string())); }
+
+Scenario parse_scenario(const io::Document& doc) { return parse(doc); }
 
 } // namespace rig::sim

@@ -16,10 +16,12 @@ target_sources(rig PRIVATE
   src/sim/nozzle.cpp
   src/sim/reference.cpp
   src/sim/run_streams.cpp
+  src/sim/run_inputs.cpp
   src/sim/run_summary.cpp
   src/sim/run_timeline.cpp
   src/sim/scenario.cpp
   src/sim/step_response.cpp
+  src/sim/summarize.cpp
   src/sim/summary_document.cpp
   src/sim/sensors.cpp
   src/sim/sim_run_airsat.cpp

@@ -1,4 +1,5 @@
-// A simulator run's summary document: schema, plant, and the members in alphabetical order.
+// A simulator run's summary document: schema, plant, the run's inputs, and the members in
+// alphabetical order.
 #include "rig/sim/summary_document.hpp"
 
 #include <ostream>
@@ -7,10 +8,11 @@
 
 namespace rig::sim {
 
-io::Json summary_document(std::string_view schema, std::string_view plant) {
+io::Json summary_document(std::string_view schema, std::string_view plant, const RunInputs& inputs) {
   io::Json j;
   j["schema"] = schema;
   j["plant"] = plant;
+  j["inputs"] = inputs.json();
   return j;
 }
 

@@ -6,9 +6,11 @@
 #include <fmt/format.h>
 
 #include "rig/io/csv.hpp"
+#include "rig/io/data.hpp"
 #include "rig/io/error.hpp"
 #include "rig/io/files.hpp"
 #include "rig/io/json.hpp"
+#include "rig/sim/run_inputs.hpp"
 #include "rig/sim/run_streams.hpp"
 #include "rig/sim/summary_document.hpp"
 #include "rig/sim/wheel_leg_run.hpp"
@@ -23,8 +25,8 @@ io::Json figure(const std::optional<double>& v) { return v ? io::Json(*v) : io::
 
 } // namespace
 
-void write_wheel_leg_summary(std::ostream& out, const WheelLegSummary& s) {
-  io::Json j = summary_document("rig.wheel-leg-summary/1", "wheel-leg");
+void write_wheel_leg_summary(std::ostream& out, const WheelLegSummary& s, const RunInputs& inputs) {
+  io::Json j = summary_document("rig.wheel-leg-summary/1", "wheel-leg", inputs);
   // Table 8's figures: the mean and maximum of the absolute errors
   j["position_error_m"] = {{"max", s.max_position_error_m}, {"mean", s.mean_position_error_m}};
   j["heading_error_rad"] = {{"max", s.max_heading_error_rad}, {"mean", s.mean_heading_error_rad}};
@@ -51,8 +53,12 @@ void write_wheel_leg_summary(std::ostream& out, const WheelLegSummary& s) {
 
 int sim_run_wheel_leg(const WheelLegRunOptions& o, const io::Streams& streams) {
   check_run_streams(o.path.empty() ? o.input : "", "", o.summary, o.output);
-  const WheelLegModel model = load_wheel_leg_model(o.model);
-  const WheelLegScenario scenario = o.scenario.empty() ? WheelLegScenario{} : load_wheel_leg_scenario(o.scenario);
+  // the model and the scenario as read, with their --set overrides, recorded for the summary
+  RunInputs inputs(streams.provenance, o.set, {"model", "scenario"});
+  const WheelLegModel model = inputs.read("model", o.model, io::find_data(o.model, io::DataKind::model), parse_wheel_leg_model);
+  WheelLegScenario scenario;
+  if (o.scenario.empty()) inputs.none("scenario");
+  else scenario = inputs.read("scenario", o.scenario, io::find_data(o.scenario, io::DataKind::scenario), parse_wheel_leg_scenario);
 
   WheelLegCommand command;
   WheelLegSettings settings;
@@ -103,7 +109,7 @@ int sim_run_wheel_leg(const WheelLegRunOptions& o, const io::Streams& streams) {
   return run_with_outputs(
       o.output, o.summary, streams,
       [&](std::ostream& log) { return run_wheel_leg(model, scenario, settings, command, log, streams.provenance); },
-      [](std::ostream& out, const WheelLegSummary& s) { write_wheel_leg_summary(out, s); });
+      [&](std::ostream& out, const WheelLegSummary& s) { write_wheel_leg_summary(out, s, inputs); });
 }
 
 } // namespace rig::sim

@@ -66,7 +66,11 @@ WheelLegEvent parse_event(const io::Node& e) {
 } // namespace
 
 WheelLegScenario load_wheel_leg_scenario(const std::string& name_or_path) {
-  const io::Document doc = io::load_data(name_or_path, io::DataKind::scenario, "rig.wheel-leg-scenario/1");
+  return parse_wheel_leg_scenario(io::load_data(name_or_path, io::DataKind::scenario));
+}
+
+WheelLegScenario parse_wheel_leg_scenario(const io::Document& doc) {
+  io::require_schema(doc, "rig.wheel-leg-scenario/1");
   const io::Node root = doc.root();
   root.keys({"schema", "name", "events"});
   WheelLegScenario s;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "rig/sim/envelope.hpp"
+#include "rig/sim/run_inputs.hpp"
 #include "run_helpers.hpp"
 
 using rig::test::run_sim;
@@ -100,7 +101,7 @@ TEST_CASE("settle time: a run that never settles has none") {
   const auto never = run_sim(rig::test::thesis_gains(), rig::test::thesis_sine_ref(), rig::sim::Scenario{}, o);
   CHECK_FALSE(never.summary.settle_time_s.has_value());
   std::ostringstream json;
-  rig::sim::write_summary(json, never.summary);
+  rig::sim::write_summary(json, never.summary, rig::sim::RunInputs({"sim-run", {}}, {}, {"model"}));
   CHECK(json.str().find("\"settle_time_s\": null") != std::string::npos);
   // no RUNNING at all (the board is never started): none either
   rig::sim::Scenario idle;

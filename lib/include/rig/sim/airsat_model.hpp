@@ -3,6 +3,8 @@
 // driver, board constants, IMU and tracker. Read-only during a run.
 #include <string>
 
+#include "rig/io/json.hpp"
+
 namespace rig::sim {
 
 struct AirsatModel {
@@ -42,5 +44,7 @@ struct AirsatModel {
 
 //! Loads a model by name or path (rig::io::find_data); every value is checked for range.
 AirsatModel load_airsat_model(const std::string& name_or_path);
+//! Reads a model document already loaded (sim-run applies its --set overrides first).
+AirsatModel parse_airsat_model(const io::Document& doc);
 
 } // namespace rig::sim

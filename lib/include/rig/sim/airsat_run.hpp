@@ -15,6 +15,8 @@
 
 namespace rig::sim {
 
+class RunInputs; // what the run was given (run_inputs.hpp), recorded in its summary
+
 struct RunOptions {
   double dt_s = 1e-3;            //!< physics step; must divide the control period
   std::uint64_t seed = 1;        //!< sensor noise and random forces
@@ -70,6 +72,6 @@ RunSummary run_airsat(const AirsatModel& model, const rigfw::LqiGains<double>& g
                       BoardLink* link = nullptr);
 
 //! Writes a summary as JSON.
-void write_summary(std::ostream& out, const RunSummary& s);
+void write_summary(std::ostream& out, const RunSummary& s, const RunInputs& inputs);
 
 } // namespace rig::sim

@@ -4,6 +4,8 @@
 // released. Every value is marked in the file as the paper's, an estimate or fitted.
 #include <string>
 
+#include "rig/io/json.hpp"
+
 namespace rig::sim {
 
 struct JointModel {
@@ -26,5 +28,7 @@ struct JointModel {
 //! Reads a joint rig (schema rig.joint-rig/1) by name in share/rig or by path; a missing file
 //! exits 66, a bad value 65 naming its JSON path.
 JointModel load_joint_model(const std::string& name_or_path);
+//! Reads a rig document already loaded (sim-run applies its --set overrides first).
+JointModel parse_joint_model(const io::Document& doc);
 
 } // namespace rig::sim

@@ -13,6 +13,8 @@
 
 namespace rig::sim {
 
+class RunInputs; // what the run was given (run_inputs.hpp), recorded in its summary
+
 //! The job's options, as the command line gives them.
 struct JointRunOptions {
   std::string model = "joint-rig";            //!< by name in share/rig or by path
@@ -22,6 +24,7 @@ struct JointRunOptions {
   std::string summary;                        //!< JSON summary file; "-" for standard output when the log has -o
   std::string output = "-";                   //!< the log: a file, or "-" for standard output
   int precision = 0;                          //!< CSV significant digits (0: shortest round trip)
+  std::vector<std::string> set;               //!< --set model.PATH=VALUE overrides (run_inputs.hpp)
 };
 
 //! One run's settings, checked against its model.
@@ -57,8 +60,8 @@ JointSettings joint_settings(const JointModel& m, const JointRunOptions& o);
 //! Runs the rig, writing the log (its comments: `provenance`) to `out`; returns the summary.
 JointSummary run_joint(const JointModel& m, const JointSettings& settings, std::ostream& out, const io::Provenance& provenance);
 
-//! Writes a summary as JSON.
-void write_joint_summary(std::ostream& out, const JointSummary& s);
+//! Writes a summary as JSON, with the run's inputs.
+void write_joint_summary(std::ostream& out, const JointSummary& s, const RunInputs& inputs);
 
 //! The whole job: model, settings, log to -o or the streams' out, summary. Returns the exit status.
 int sim_run_joint(const JointRunOptions& options, const io::Streams& streams);

@@ -1,10 +1,12 @@
 #pragma once
 // A run's scenario (JSON "rig.scenario/1"): initial state, sensing, surface, thruster errors,
 // and timed disturbances and commands.
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "rig/io/json.hpp"
 #include "rig/sim/airsat_plant.hpp"
 #include "rig/sim/valve.hpp"
 
@@ -48,5 +50,9 @@ struct Scenario {
 Scenario load_scenario(const std::string& name_or_path);
 //! Parses a scenario document's text (for tests).
 Scenario parse_scenario(const std::string& text, const std::string& name);
+//! Reads a scenario document already loaded (sim-run applies its --set overrides first).
+Scenario parse_scenario(const io::Document& doc);
+//! The file load_scenario reads for a name or path (a former name finds the current file).
+std::filesystem::path find_scenario(const std::string& name_or_path);
 
 } // namespace rig::sim

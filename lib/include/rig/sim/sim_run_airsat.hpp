@@ -2,6 +2,7 @@
 // sim-run airsat as one library call: the model, the gains at its control period, the scenario,
 // the reference read whole, the run and its summary, wired as the program does it.
 #include <string>
+#include <vector>
 
 #include "rig/io/streams.hpp"
 #include "rig/sim/airsat_run.hpp"
@@ -17,6 +18,7 @@ struct AirsatRunOptions {
   std::string output = "-";      //!< the log, a CSV; replaced only by a run that succeeds
   std::string summary;           //!< the rig.sim-summary/1 document; empty: none
   RunOptions run;                //!< step, seed, logging, settle bands, time limit, cut-off
+  std::vector<std::string> set;  //!< --set model.PATH=VALUE or scenario.PATH=VALUE overrides (run_inputs.hpp)
 };
 
 //! Runs the job; returns the exit status (0). Bad input fails before the log's first byte; a

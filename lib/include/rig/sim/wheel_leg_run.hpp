@@ -23,6 +23,8 @@
 
 namespace rig::sim {
 
+class RunInputs; // what the run was given (run_inputs.hpp), recorded in its summary
+
 //! A body-twist table (t, v, vn, omega; body frame), read whole and checked before a run; the
 //! twist between rows is linear in t, and the robot is commanded to stop after the last row.
 class WheelLegTwistTable {
@@ -96,8 +98,8 @@ struct WheelLegSummary {
 WheelLegSummary run_wheel_leg(const WheelLegModel& m, const WheelLegScenario& scenario, const WheelLegSettings& settings,
                               const WheelLegCommand& command, std::ostream& out, const io::Provenance& provenance);
 
-//! Writes a summary as JSON.
-void write_wheel_leg_summary(std::ostream& out, const WheelLegSummary& s);
+//! Writes a summary as JSON, with the run's inputs.
+void write_wheel_leg_summary(std::ostream& out, const WheelLegSummary& s, const RunInputs& inputs);
 
 //! sim-run wheel-leg's options (man/man1/sim-run.1); files by path, "-" for the streams.
 struct WheelLegRunOptions {
@@ -110,6 +112,7 @@ struct WheelLegRunOptions {
   std::string output = "-";          //!< the log
   std::string summary;               //!< the summary document; empty: none
   int precision = 0;
+  std::vector<std::string> set;      //!< --set model.PATH=VALUE or scenario.PATH=VALUE overrides (run_inputs.hpp)
 };
 
 //! The whole job: every input read and checked before the log's first byte, then one run;

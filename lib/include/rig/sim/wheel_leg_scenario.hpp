@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "rig/io/json.hpp"
+
 namespace rig::sim {
 
 struct WheelLegEvent {
@@ -26,5 +28,7 @@ struct WheelLegScenario {
 //! Reads a scenario by name in share/rig/scenarios or by path; unknown keys and bad values are
 //! data errors at their line:col naming their JSON path.
 WheelLegScenario load_wheel_leg_scenario(const std::string& name_or_path);
+//! Reads a scenario document already loaded (sim-run applies its --set overrides first).
+WheelLegScenario parse_wheel_leg_scenario(const io::Document& doc);
 
 } // namespace rig::sim
