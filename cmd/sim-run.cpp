@@ -149,7 +149,7 @@ void wheel_leg_options(const WheelLegFlags& f, rig::sim::WheelLegRunOptions& o) 
 // sim-run summarize's arguments: the summaries of a sweep (rig/sim/summarize.hpp)
 CLI::App* add_summarize(CLI::App& app, rig::sim::SummarizeOptions& o) {
   auto* s = app.add_subcommand("summarize", "a sweep's summaries as one CSV row each: the varied inputs (seed, --set), then the results");
-  s->add_option("summaries", o.summaries, "summary files (--summary of sim-run), one row each in this order")->required()->type_name("SUMMARY.json");
+  s->add_option("summaries", o.summaries, "summary files (--summary of sim-run), one row each in this order")->type_name("SUMMARY.json");
   rig::cli::add_precision_option(*s, o.precision);
   s->footer(
       "Examples:\n"
