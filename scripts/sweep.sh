@@ -55,14 +55,6 @@ command -v parallel > /dev/null || fail "GNU parallel is not installed (Debian: 
 sim_run=${SIM_RUN:-$(command -v sim-run || true)}
 [ -n "$sim_run" ] || fail "sim-run is not on PATH (or set SIM_RUN)"
 sim_run=$(realpath "$sim_run")
-mkdir -p "$dir"
-# parallel's own cache in a folder of this sweep's (unless the user has chosen one), not ~/.parallel
-if [ -z "${PARALLEL_HOME:-}" ]; then
-  PARALLEL_HOME=$(mktemp -d)
-  export PARALLEL_HOME
-  trap 'rm -rf "$PARALLEL_HOME"' EXIT
-fi
-
 # one input source per varied input, in the order given: seeds first, then each --set
 sources=() template=() runs=1
 if [ ${#seeds[@]} -gt 0 ]; then
@@ -78,9 +70,21 @@ for s in "${sets[@]}"; do
 done
 [ ${#sources[@]} -gt 0 ] || fail "nothing to sweep: expected --seeds or --set"
 
+mkdir -p "$dir"
+# parallel's own cache in a temporary folder (unless the user has chosen one), not in ~/.parallel
+if [ -z "${PARALLEL_HOME:-}" ]; then
+  PARALLEL_HOME=$(mktemp -d)
+  export PARALLEL_HOME
+  trap 'rm -rf "$PARALLEL_HOME"' EXIT
+fi
+
 # every run, its output named by its sequence number {#}: the place of its combination
-parallel --will-cite --halt soon,fail=1 ${jobs:+-j "$jobs"} -q \
-  "$sim_run" "$@" "${template[@]}" --summary "$dir/run-{#}.json" -o "$dir/run-{#}.csv" "${sources[@]}"
+# (the first run that fails stops the sweep: exit 1, an old sweep.csv left as it was)
+if ! parallel --will-cite --halt soon,fail=1 ${jobs:+-j "$jobs"} -q \
+  "$sim_run" "$@" "${template[@]}" --summary "$dir/run-{#}.json" -o "$dir/run-{#}.csv" "${sources[@]}"; then
+  echo "sweep.sh: a run failed (its message is above): no sweep.csv written" >&2
+  exit 1
+fi
 
 # the table, rows in the order of the combinations, summaries named relative to DIR (so the
 # table's provenance line does not depend on where DIR is)
