@@ -19,12 +19,11 @@ std::string kind_of(const Json& v) {
   return "an object";
 }
 
-namespace {
-
-// keys that are comments in every document
-bool is_comment(std::string_view key) {
+bool is_comment_key(std::string_view key) {
   return key == "note" || key == "source" || (key.size() > 5 && key.substr(key.size() - 5) == "_note");
 }
+
+namespace {
 
 // Levenshtein distance, for "did you mean"
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -66,7 +65,7 @@ const Node& Node::keys(std::initializer_list<std::string_view> known) const {
   if (!is_object()) fail(fmt::format("expected an object, got {}", kind_of(*value_)));
   if (place_ == nullptr) return *this;
   for (const Place::Key& k : place_->keys) {
-    if (is_comment(k.text) || (path_.empty() && k.text == "schema")) continue;
+    if (is_comment_key(k.text) || (path_.empty() && k.text == "schema")) continue;
     if (std::find(known.begin(), known.end(), k.text) != known.end()) continue;
     // the nearest known key, when it is near enough to be a slip
     std::string_view best;

@@ -29,7 +29,7 @@ std::vector<std::string_view> split_path(std::string_view path) {
 std::string member_list(const Json& object) {
   std::string out;
   for (const auto& [key, value] : object.items()) {
-    if (key == "note" || key == "source" || key == "schema" || (key.size() > 5 && key.substr(key.size() - 5) == "_note")) continue;
+    if (is_comment_key(key) || key == "schema") continue;
     out += (out.empty() ? "" : ", ") + key;
   }
   return out.empty() ? std::string("none") : out;
@@ -71,7 +71,8 @@ Json override_value(Json& doc, std::string_view path, std::string_view text, std
     } else {
       fail_usage(fmt::format("{}: {} is {}, which has no member \"{}\"", label, here, kind_of(*at), part));
     }
-    walked += "." + std::string(part);
+    walked += '.';
+    walked += part;
   }
   // the new value, read as the type of the old one
   const std::optional<Json> parsed = json_of(text);

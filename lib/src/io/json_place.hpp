@@ -2,6 +2,7 @@
 // Where the values of a parsed document stand in its text (json.cpp finds them, Node reads them).
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rig/io/json.hpp"
@@ -22,5 +23,8 @@ struct Place {
 
 //! "a number", "an array of 3", ...: what a value is, for diagnostics.
 std::string kind_of(const Json& v);
+
+//! Keys that are comments in every document: "note", "source" and those ending in "_note".
+bool is_comment_key(std::string_view key);
 
 } // namespace rig::io

@@ -5,22 +5,14 @@
 
 #include "rig/io/json.hpp"
 #include "rig/io/json_override.hpp"
+#include "support/error_outcome.hpp"
 
 using rig::Error;
 using rig::Exit;
+using rig::test::outcome;
 namespace io = rig::io;
 
 namespace {
-
-// the exit status and message of what f throws (ok and "" when nothing)
-std::pair<Exit, std::string> outcome(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return {e.code(), e.message()};
-  }
-  return {Exit::ok, ""};
-}
 
 io::Json scenario() {
   return io::Json::parse(R"({"schema": "rig.scenario/1", "name": "s", "note": "a comment",

@@ -5,33 +5,30 @@
 #include <functional>
 #include <string>
 
-#include "rig/io/error.hpp"
+#include <stdlib.h>
+
 #include "rig/sim/run_inputs.hpp"
+#include "support/error_outcome.hpp"
 
 using rig::Error;
 using rig::Exit;
+using rig::test::outcome;
 namespace io = rig::io;
 namespace fs = std::filesystem;
 using rig::sim::RunInputs;
 
 namespace {
 
-std::pair<Exit, std::string> outcome(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return {e.code(), e.message()};
-  }
-  return {Exit::ok, ""};
-}
-
-// a document written to a temporary file, removed with it
+// a document written to a file in a temporary folder of its own, removed with it
 struct TempDoc {
-  fs::path path;
-  explicit TempDoc(const std::string& text) : path(fs::temp_directory_path() / ("rig-run-inputs-" + std::to_string(std::rand()) + ".json")) {
+  fs::path dir, path;
+  explicit TempDoc(const std::string& text) {
+    char tmpl[] = "/tmp/rig-run-inputs-XXXXXX";
+    dir = ::mkdtemp(tmpl);
+    path = dir / "doc.json";
     std::ofstream(path) << text;
   }
-  ~TempDoc() { fs::remove(path); }
+  ~TempDoc() { fs::remove_all(dir); }
 };
 
 const io::Provenance sim_run{"sim-run", {"airsat", "--seed", "4"}};

@@ -4,24 +4,16 @@
 #include <sstream>
 #include <string>
 
-#include "rig/io/error.hpp"
 #include "rig/sim/summarize.hpp"
+#include "support/error_outcome.hpp"
 
 using rig::Error;
 using rig::Exit;
+using rig::test::outcome;
 namespace io = rig::io;
 using rig::sim::sweep_table;
 
 namespace {
-
-std::pair<Exit, std::string> outcome(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return {e.code(), e.message()};
-  }
-  return {Exit::ok, ""};
-}
 
 // a summary of plant p with seed s, one --set and its figures
 io::Document summary(const std::string& name, int seed, double torque, const std::string& settle = "1.5", const std::string& plant = "airsat") {
