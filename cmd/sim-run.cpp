@@ -27,9 +27,9 @@ using rig::cli::positive_number;
 // every plant's --set: a value of its model or scenario overridden before the document is checked
 void add_set_option(CLI::App& app, std::vector<std::string>& set, std::string_view documents) {
   app.add_option("--set", set,
-                 fmt::format("override a value of the {} before it is checked: DOCUMENT.PATH=VALUE, PATH dotted (names, array indices); "
-                             "repeatable", documents))
-      ->type_name("PATH=VALUE")
+                 fmt::format("override a value of the {} before it is checked; PATH: member names and array indices "
+                             "joined by dots; repeatable", documents))
+      ->type_name("DOCUMENT.PATH=VALUE")
       ->allow_extra_args(false) // one PATH=VALUE per --set: the next word is the positional input
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
