@@ -3,7 +3,9 @@
 // links' accelerations; RK4 over the state and the energy books together.
 #include "rig/sim/wheel_leg_plant.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <tuple>
 #include <utility>
 
@@ -66,6 +68,7 @@ DriveAt drive_at(const DcDrive& d, double R, double w_s, double u_V, bool on, do
 // a - b w - Tq w / sqrt(w^2 + w_s^2) - Bv w, and its slope
 struct TorqueCurve {
   double a = 0, b = 0, Tq = 0, ws2 = 0, Bv = 0;
+  TorqueCurve() = default;
   TorqueCurve(const DcDrive& d, double R, double w_s, double u_V, bool on)
       : a(on ? d.k_Nm_per_A * u_V / R : 0.0), b(on ? d.k_Nm_per_A * d.k_Nm_per_A / R : 0.0), Tq(d.Tq_Nm), ws2(w_s * w_s), Bv(d.Bv_Nms) {}
   [[nodiscard]] std::pair<double, double> at(double w) const {
@@ -74,25 +77,83 @@ struct TorqueCurve {
   }
 };
 
-// the root of a decreasing function g (value and slope at w), from `guess`: Newton's steps, kept
-// inside the bracket that the signs of g found so far give (bisection where a step would leave it)
-template <class G>
-double decreasing_root(G g, double guess) {
-  double lo = -HUGE_VAL, hi = HUGE_VAL, w = guess;
-  for (int i = 0; i < 100; ++i) {
-    const auto [v, dv] = g(w);
-    if (v > 0) lo = w;
-    else if (v < 0) hi = w;
-    else return w;
-    double next = w - v / dv; // dv < 0: the step goes the way the sign says
-    // outside the bracket: halve it, or while it is open on that side, reach further out
-    if (!(next > lo && next < hi))
-      next = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : v > 0 ? w + 1 + std::abs(w) : w - 1 - std::abs(w);
-    if (std::abs(next - w) <= 1e-12 * (1 + std::abs(w))) return next;
-    w = next;
-  }
+// the roots of N decreasing functions (each a Root with balance(w): value and slope), from
+// `guess`: Newton's steps, each kept inside the bracket that the signs found so far give
+// (bisection where a step would leave it). The N searches are independent: each pass takes one
+// step of every unfinished one, so that their chains of square roots and divisions overlap in
+// the processor instead of waiting on each other; each search takes the same steps it would
+// take alone, to 1e-12 of its speed.
+template <class Root, std::size_t N>
+std::array<double, N> decreasing_roots(const std::array<Root, N>& g, const std::array<double, N>& guess) {
+  std::array<double, N> w = guess, lo, hi;
+  lo.fill(-HUGE_VAL);
+  hi.fill(HUGE_VAL);
+  std::array<bool, N> open;
+  open.fill(true);
+  std::size_t left = N;
+  for (int i = 0; i < 100 && left > 0; ++i)
+    for (std::size_t n = 0; n < N; ++n) {
+      if (!open[n]) continue;
+      const auto [v, dv] = g[n].balance(w[n]);
+      if (v > 0) lo[n] = w[n];
+      else if (v < 0) hi[n] = w[n];
+      else {
+        open[n] = false, --left;
+        continue;
+      }
+      double next = w[n] - v / dv; // dv < 0: the step goes the way the sign says
+      // a step under the tolerance is the root, also where it rounds onto the end of the bracket
+      if (std::abs(next - w[n]) <= 1e-12 * (1 + std::abs(w[n]))) {
+        open[n] = false, --left;
+        w[n] = next;
+        continue;
+      }
+      // outside the bracket: halve it, or while it is open on that side, reach further out
+      if (!(next > lo[n] && next < hi[n]))
+        next = std::isfinite(lo[n]) && std::isfinite(hi[n]) ? 0.5 * (lo[n] + hi[n])
+               : v > 0                                      ? w[n] + 1 + std::abs(w[n])
+                                                            : w[n] - 1 - std::abs(w[n]);
+      if (std::abs(next - w[n]) <= 1e-12 * (1 + std::abs(w[n]))) open[n] = false, --left;
+      w[n] = next;
+    }
   return w;
 }
+
+// the rubber wheel's drive against its contact force's moment r F (F along the wheel's heading,
+// the slip v_along - r w with the cross slip in across2 = v_across^2 + s0^2)
+struct WheelBalance {
+  TorqueCurve curve;
+  double mu_n = 0, v_along = 0, across2 = 0, r = 0;
+  [[nodiscard]] std::pair<double, double> balance(double w) const {
+    const auto [torque, slope] = curve.at(w);
+    const double sl = v_along - r * w, inv = 1 / std::sqrt(sl * sl + across2);
+    const double f_along = -mu_n * sl * inv; // the ground's force on the wheel, along its heading
+    const double df = mu_n * r * across2 * inv * inv * inv;
+    return {torque - r * f_along, slope - r * df};
+  }
+};
+
+// the hip's drive against its rubber wheel's scrub as the wheel turns on the ground (scrub
+// radius a_p, the body turning at omega)
+struct HipBalance {
+  TorqueCurve curve;
+  double mu_n = 0, omega = 0, a_p = 0, s0 = 0;
+  [[nodiscard]] std::pair<double, double> balance(double w) const {
+    const auto [torque, slope] = curve.at(w);
+    const double edge = a_p * (omega + w), q = 1 / std::sqrt(edge * edge + s0 * s0);
+    return {torque - mu_n * a_p * edge * q, slope - mu_n * a_p * a_p * s0 * s0 * q * q * q};
+  }
+};
+
+// a spring joint's motor against the spring and damper it drives (the link at omega_j)
+struct JointBalance {
+  TorqueCurve curve;
+  double spring = 0, B = 0, omega_j = 0;
+  [[nodiscard]] std::pair<double, double> balance(double w) const {
+    const auto [torque, slope] = curve.at(w);
+    return {torque - spring - B * (w - omega_j), slope - B};
+  }
+};
 
 // the magnitude mu N s / sqrt(s^2 + s0^2) of a smooth friction force against slip s
 double smooth_friction(double mu_N, double s, double s0) { return mu_N * s / std::sqrt(s * s + s0 * s0); }
@@ -131,8 +192,10 @@ WheelLegPosture WheelLegPlant::posture(const WheelLegState& s) const {
 }
 
 void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, WheelLegState& d, WheelLegOutputs* out) const {
+  constexpr std::size_t legs = kin::leg_count, joints = legs * wheel_leg_joints;
   const kin::Model& k = m_.kin;
   const double R = m_.R_ohm, ws = m_.friction_speed_rad_s, s0 = m_.slip_speed_mps, r = k.wheel_radius_m;
+  const double a_p = m_.scrub_radius_m, K = m_.spring_K_Nm_per_rad, B = m_.spring_B_Nms_per_rad;
   d = WheelLegState{};
   d.x_m = s.vx_mps;
   d.y_m = s.vy_mps;
@@ -141,57 +204,68 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
   double fx = u.push_x_N, fy = u.push_y_N, tz = u.push_Nm;
   d.push_J = u.push_x_N * s.vx_mps + u.push_y_N * s.vy_mps + u.push_Nm * s.omega_rad_s;
 
-  for (int l = 0; l < kin::leg_count; ++l) {
-    const auto L = static_cast<std::size_t>(l);
+  // each leg's contact: the hip point in the world and its velocity (section 2.5), along and
+  // across the wheel's heading psi = theta + theta0, and the leg's weight on its two wheels
+  struct Contact {
+    double px, py, ex, ey, v_along, v_across, n_rubber, n_omni;
+  };
+  std::array<Contact, legs> at{};
+  // every drive's torque balance: the rubber wheels', the hips', the spring joints' motors
+  std::array<WheelBalance, legs> wheel_g;
+  std::array<HipBalance, legs> hip_g;
+  std::array<JointBalance, joints> joint_g;
+  std::array<double, legs> wheel_guess, hip_guess;
+  std::array<double, joints> joint_guess;
+  for (std::size_t L = 0; L < legs; ++L) {
     const WheelLegInputs::Leg& in = u.legs[L];
-    // the hip point in the world and its velocity (the wheels' contact, section 2.5)
-    const double px = c * k.p_leg_body[L].x() - sn * k.p_leg_body[L].y();
-    const double py = sn * k.p_leg_body[L].x() + c * k.p_leg_body[L].y();
-    const double vcx = s.vx_mps - s.omega_rad_s * py, vcy = s.vy_mps + s.omega_rad_s * px;
-    // along and across the wheel's heading psi = theta + theta0
+    Contact& a = at[L];
+    a.px = c * k.p_leg_body[L].x() - sn * k.p_leg_body[L].y();
+    a.py = sn * k.p_leg_body[L].x() + c * k.p_leg_body[L].y();
+    const double vcx = s.vx_mps - s.omega_rad_s * a.py, vcy = s.vy_mps + s.omega_rad_s * a.px;
     const double psi = s.theta_rad + s.hip_rad[L];
-    const double ex = std::cos(psi), ey = std::sin(psi);
-    const double v_along = vcx * ex + vcy * ey, v_across = -vcx * ey + vcy * ex;
-    // the leg's weight on its two wheels
+    a.ex = std::cos(psi), a.ey = std::sin(psi);
+    a.v_along = vcx * a.ex + vcy * a.ey, a.v_across = -vcx * a.ey + vcy * a.ex;
     const double w_omni = omni_share(s.joints[L]);
-    const double n_rubber = (1 - w_omni) * m_.leg_load_N[L], n_omni = w_omni * m_.leg_load_N[L];
+    a.n_rubber = (1 - w_omni) * m_.leg_load_N[L], a.n_omni = w_omni * m_.leg_load_N[L];
+    const double mu_n = m_.rubber_mu * a.n_rubber;
+    wheel_g[L] = {TorqueCurve(m_.wheel, R, ws, in.wheel_V, in.wheel_on), mu_n, a.v_along, a.v_across * a.v_across + s0 * s0, r};
+    hip_g[L] = {TorqueCurve(m_.hip, R, ws, in.hip_V, in.hip_on), mu_n, s.omega_rad_s, a_p, s0};
+    wheel_guess[L] = s.drive_speed[L][0];
+    hip_guess[L] = s.drive_speed[L][1];
+    for (std::size_t J = 0; J < wheel_leg_joints; ++J) {
+      const SpringJointState& q = s.joints[L][J];
+      joint_g[L * wheel_leg_joints + J] = {TorqueCurve(J == 0 ? m_.joint1 : m_.joint2, R, ws, in.joint_V[J], in.joint_on[J]),
+                                           K * (q.theta_m_rad - q.theta_j_rad), B, q.omega_j_rad_s};
+      joint_guess[L * wheel_leg_joints + J] = s.drive_speed[L][2 + J];
+    }
+  }
+  // the drives' quasi-static speeds: the roots of their balances, from the last ones found
+  const std::array<double, legs> w_wheels = decreasing_roots(wheel_g, wheel_guess);
+  const std::array<double, legs> w_hips = decreasing_roots(hip_g, hip_guess);
+  const std::array<double, joints> w_motors = decreasing_roots(joint_g, joint_guess);
 
-    // the rubber wheel's speed: its drive's torque balances its contact force's moment r F
-    const double mu_n = m_.rubber_mu * n_rubber;
-    const TorqueCurve wheel_curve(m_.wheel, R, ws, in.wheel_V, in.wheel_on);
-    const double across2 = v_across * v_across + s0 * s0;
-    const auto wheel_balance = [&](double w) {
-      const auto [torque, slope] = wheel_curve.at(w);
-      const double sl = v_along - r * w, inv = 1 / std::sqrt(sl * sl + across2);
-      const double f_along = -mu_n * sl * inv; // the ground's force on the wheel, along its heading
-      const double df = mu_n * r * across2 * inv * inv * inv;
-      return std::pair{torque - r * f_along, slope - r * df};
-    };
-    auto& guess = s.drive_speed[L];
-    const double w_wheel = decreasing_root(wheel_balance, guess[0]);
+  for (std::size_t L = 0; L < legs; ++L) {
+    const WheelLegInputs::Leg& in = u.legs[L];
+    const Contact& a = at[L];
+    const double mu_n = m_.rubber_mu * a.n_rubber;
+    // the rubber wheel's contact force at its speed
+    const double w_wheel = w_wheels[L];
     d.wheel_rad[L] = w_wheel;
     d.drive_speed[L][0] = w_wheel;
     const DriveAt wheel = drive_at(m_.wheel, R, ws, in.wheel_V, in.wheel_on, w_wheel);
-    const double slip_along = v_along - r * w_wheel;
-    const double dd = std::sqrt(slip_along * slip_along + v_across * v_across + s0 * s0);
-    double f_along = -mu_n * slip_along / dd, f_across = -mu_n * v_across / dd;
-    double slip_W = mu_n * (slip_along * slip_along + v_across * v_across) / dd;
+    const double slip_along = a.v_along - r * w_wheel;
+    const double dd = std::sqrt(slip_along * slip_along + a.v_across * a.v_across + s0 * s0);
+    double f_along = -mu_n * slip_along / dd, f_across = -mu_n * a.v_across / dd;
+    double slip_W = mu_n * (slip_along * slip_along + a.v_across * a.v_across) / dd;
     // the omni wheel: rolling resistance forward, its rollers' low friction sideways
-    const double fo_along = -smooth_friction(m_.omni_rolling_mu * n_omni, v_along, s0);
-    const double fo_across = -smooth_friction(m_.omni_lateral_mu * n_omni, v_across, s0);
-    slip_W -= fo_along * v_along + fo_across * v_across;
+    const double fo_along = -smooth_friction(m_.omni_rolling_mu * a.n_omni, a.v_along, s0);
+    const double fo_across = -smooth_friction(m_.omni_lateral_mu * a.n_omni, a.v_across, s0);
+    slip_W -= fo_along * a.v_along + fo_across * a.v_across;
     f_along += fo_along;
     f_across += fo_across;
 
-    // the hip's speed: its drive against the rubber wheel's scrub as the wheel turns on the ground
-    const double a_p = m_.scrub_radius_m;
-    const TorqueCurve hip_curve(m_.hip, R, ws, in.hip_V, in.hip_on);
-    const auto hip_balance = [&](double w) {
-      const auto [torque, slope] = hip_curve.at(w);
-      const double edge = a_p * (s.omega_rad_s + w), q = 1 / std::sqrt(edge * edge + s0 * s0);
-      return std::pair{torque - mu_n * a_p * edge * q, slope - mu_n * a_p * a_p * s0 * s0 * q * q * q};
-    };
-    const double w_hip = decreasing_root(hip_balance, guess[1]);
+    // the hip's scrub at its speed
+    const double w_hip = w_hips[L];
     const DriveAt hip = drive_at(m_.hip, R, ws, in.hip_V, in.hip_on, w_hip);
     const double edge = a_p * (s.omega_rad_s + w_hip);
     const double scrub_Nm = a_p > 0 ? -mu_n * a_p * edge / std::sqrt(edge * edge + s0 * s0) : 0.0;
@@ -200,50 +274,42 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
     d.drive_speed[L][1] = w_hip;
 
     // the ground's force on the body, at the hip point, and its moment; the scrub's reaction
-    const double gx = f_along * ex - f_across * ey, gy = f_along * ey + f_across * ex;
+    const double gx = f_along * a.ex - f_across * a.ey, gy = f_along * a.ey + f_across * a.ex;
     fx += gx;
     fy += gy;
-    tz += px * gy - py * gx + scrub_Nm;
+    tz += a.px * gy - a.py * gx + scrub_Nm;
 
     d.electrical_J += wheel.electrical_W + hip.electrical_W;
     d.copper_J += wheel.copper_W + hip.copper_W;
     d.friction_J += wheel.friction_W + hip.friction_W;
     d.slip_J += slip_W;
 
-    // the spring joints: the motor side's speed balances the spring and damper it drives
-    for (int j = 0; j < wheel_leg_joints; ++j) {
-      const auto J = static_cast<std::size_t>(j);
+    // the spring joints: the motor side at its speed drives the spring, the damper and the link
+    for (std::size_t J = 0; J < wheel_leg_joints; ++J) {
       const SpringJointState& q = s.joints[L][J];
-      const DcDrive& dm = j == 0 ? m_.joint1 : m_.joint2;
-      const double K = m_.spring_K_Nm_per_rad, B = m_.spring_B_Nms_per_rad;
-      const double spring = K * (q.theta_m_rad - q.theta_j_rad);
-      const TorqueCurve curve(dm, R, ws, in.joint_V[J], in.joint_on[J]);
-      const auto balance = [&](double w) {
-        const auto [torque, slope] = curve.at(w);
-        return std::pair{torque - spring - B * (w - q.omega_j_rad_s), slope - B};
-      };
-      const double w_m = decreasing_root(balance, guess[2 + J]);
+      const double spring = joint_g[L * wheel_leg_joints + J].spring;
+      const double w_m = w_motors[L * wheel_leg_joints + J];
       d.drive_speed[L][2 + J] = w_m;
-      const DriveAt a = drive_at(dm, R, ws, in.joint_V[J], in.joint_on[J], w_m);
+      const DriveAt dm = drive_at(J == 0 ? m_.joint1 : m_.joint2, R, ws, in.joint_V[J], in.joint_on[J], w_m);
       const double damper = B * (w_m - q.omega_j_rad_s);
       d.joints[L][J].theta_m_rad = w_m;
       d.joints[L][J].theta_j_rad = q.omega_j_rad_s;
       d.joints[L][J].omega_j_rad_s = (spring + damper + u.joint_load_Nm[L][J]) / m_.link_inertia_kgm2;
-      d.electrical_J += a.electrical_W;
-      d.copper_J += a.copper_W;
-      d.friction_J += a.friction_W;
+      d.electrical_J += dm.electrical_W;
+      d.copper_J += dm.copper_W;
+      d.friction_J += dm.friction_W;
       d.damping_J += damper * (w_m - q.omega_j_rad_s);
       d.push_J += u.joint_load_Nm[L][J] * q.omega_j_rad_s;
-      if (out) out->legs[L].joint[J] = {w_m, a.current_A};
+      if (out) out->legs[L].joint[J] = {w_m, dm.current_A};
     }
     if (out) {
       WheelLegOutputs::Leg& o = out->legs[L];
       o.hip = {w_hip, hip.current_A};
       o.wheel = {w_wheel, wheel.current_A};
       o.rim_mps = r * w_wheel;
-      o.rubber_N = n_rubber;
-      o.omni_N = n_omni;
-      o.slip_mps = std::sqrt(slip_along * slip_along + v_across * v_across);
+      o.rubber_N = a.n_rubber;
+      o.omni_N = a.n_omni;
+      o.slip_mps = std::sqrt(slip_along * slip_along + a.v_across * a.v_across);
       o.fx_N = gx;
       o.fy_N = gy;
     }
