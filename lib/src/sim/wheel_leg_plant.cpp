@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -45,10 +46,10 @@ WheelLegState plus(const WheelLegState& x, double a, const WheelLegState& d) {
   return y;
 }
 
-// a DC drive at output speed w under u (eqs. (1)-(2)): its output torque and d(torque)/dw, its
-// current, and the power it draws, loses in copper and loses to friction
+// a DC drive at output speed w under u (eqs. (1)-(2)): its current, and the power it draws, loses
+// in copper and loses to friction
 struct DriveAt {
-  double torque_Nm = 0, slope = 0, current_A = 0, electrical_W = 0, copper_W = 0, friction_W = 0;
+  double current_A, electrical_W, copper_W, friction_W;
 };
 
 DriveAt drive_at(const DcDrive& d, double R, double w_s, double u_V, bool on, double w) {
@@ -56,8 +57,6 @@ DriveAt drive_at(const DcDrive& d, double R, double w_s, double u_V, bool on, do
   // static friction made smooth: Tq w / sqrt(w^2 + w_s^2)
   const double q = 1 / std::sqrt(w * w + w_s * w_s), th = w * q;
   a.current_A = on ? (u_V - d.k_Nm_per_A * w) / R : 0.0;
-  a.torque_Nm = d.k_Nm_per_A * a.current_A - d.Tq_Nm * th - d.Bv_Nms * w;
-  a.slope = (on ? -d.k_Nm_per_A * d.k_Nm_per_A / R : 0.0) - d.Tq_Nm * w_s * w_s * q * q * q - d.Bv_Nms;
   a.electrical_W = u_V * a.current_A;
   a.copper_W = R * a.current_A * a.current_A;
   a.friction_W = (d.Tq_Nm * th + d.Bv_Nms * w) * w;
@@ -67,7 +66,7 @@ DriveAt drive_at(const DcDrive& d, double R, double w_s, double u_V, bool on, do
 // a drive's output torque as a function of its speed alone, for the root searches:
 // a - b w - Tq w / sqrt(w^2 + w_s^2) - Bv w, and its slope
 struct TorqueCurve {
-  double a = 0, b = 0, Tq = 0, ws2 = 0, Bv = 0;
+  double a, b, Tq, ws2, Bv;
   TorqueCurve() = default;
   TorqueCurve(const DcDrive& d, double R, double w_s, double u_V, bool on)
       : a(on ? d.k_Nm_per_A * u_V / R : 0.0), b(on ? d.k_Nm_per_A * d.k_Nm_per_A / R : 0.0), Tq(d.Tq_Nm), ws2(w_s * w_s), Bv(d.Bv_Nms) {}
@@ -77,20 +76,19 @@ struct TorqueCurve {
   }
 };
 
-// the roots of N decreasing functions (each a Root with balance(w): value and slope), from
-// `guess`: Newton's steps, each kept inside the bracket that the signs found so far give
-// (bisection where a step would leave it). The N searches are independent: each pass takes one
-// step of every unfinished one, so that their chains of square roots and divisions overlap in
-// the processor instead of waiting on each other; each search takes the same steps it would
-// take alone, to 1e-12 of its speed.
+// the roots of those of N decreasing functions (each a Root with balance(w): value and slope)
+// that `open` marks, each from its start in w, into w: Newton's steps, each kept inside the
+// bracket that the signs found so far give (bisection where a step would leave it), to 1e-12 of
+// the speed. The searches are independent: each pass takes one step of every unfinished one, so
+// that their chains of square roots and divisions overlap in the processor instead of waiting on
+// each other; each takes the steps it would take alone.
 template <class Root, std::size_t N>
-std::array<double, N> decreasing_roots(const std::array<Root, N>& g, const std::array<double, N>& guess) {
-  std::array<double, N> w = guess, lo, hi;
+void decreasing_roots(const std::array<Root, N>& g, std::array<double, N>& w, std::array<bool, N> open) {
+  std::array<double, N> lo, hi;
   lo.fill(-HUGE_VAL);
   hi.fill(HUGE_VAL);
-  std::array<bool, N> open;
-  open.fill(true);
-  std::size_t left = N;
+  std::size_t left = 0;
+  for (const bool o : open) left += o ? 1 : 0;
   for (int i = 0; i < 100 && left > 0; ++i)
     for (std::size_t n = 0; n < N; ++n) {
       if (!open[n]) continue;
@@ -116,14 +114,13 @@ std::array<double, N> decreasing_roots(const std::array<Root, N>& g, const std::
       if (std::abs(next - w[n]) <= 1e-12 * (1 + std::abs(w[n]))) open[n] = false, --left;
       w[n] = next;
     }
-  return w;
 }
 
 // the rubber wheel's drive against its contact force's moment r F (F along the wheel's heading,
 // the slip v_along - r w with the cross slip in across2 = v_across^2 + s0^2)
 struct WheelBalance {
   TorqueCurve curve;
-  double mu_n = 0, v_along = 0, across2 = 0, r = 0;
+  double mu_n, v_along, across2, r;
   [[nodiscard]] std::pair<double, double> balance(double w) const {
     const auto [torque, slope] = curve.at(w);
     const double sl = v_along - r * w, inv = 1 / std::sqrt(sl * sl + across2);
@@ -137,7 +134,7 @@ struct WheelBalance {
 // radius a_p, the body turning at omega)
 struct HipBalance {
   TorqueCurve curve;
-  double mu_n = 0, omega = 0, a_p = 0, s0 = 0;
+  double mu_n, omega, a_p, s0;
   [[nodiscard]] std::pair<double, double> balance(double w) const {
     const auto [torque, slope] = curve.at(w);
     const double edge = a_p * (omega + w), q = 1 / std::sqrt(edge * edge + s0 * s0);
@@ -148,7 +145,7 @@ struct HipBalance {
 // a spring joint's motor against the spring and damper it drives (the link at omega_j)
 struct JointBalance {
   TorqueCurve curve;
-  double spring = 0, B = 0, omega_j = 0;
+  double spring, B, omega_j;
   [[nodiscard]] std::pair<double, double> balance(double w) const {
     const auto [torque, slope] = curve.at(w);
     return {torque - spring - B * (w - omega_j), slope - B};
@@ -160,7 +157,13 @@ double smooth_friction(double mu_N, double s, double s0) { return mu_N * s / std
 
 } // namespace
 
-WheelLegPlant::WheelLegPlant(const WheelLegModel& m) : m_(m) {}
+WheelLegPlant::WheelLegPlant(const WheelLegModel& m) : m_(m) {
+  // nothing solved yet: a NaN equals nothing
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  for (Solved& v : hip_solved_) v = {{none, none, none, none, none}, 0, 0, 0, 0, 0, 0};
+  for (Solved& v : joint_solved_) v = {{none, none, none, none, none}, 0, 0, 0, 0, 0, 0};
+  for (OmniShare& v : omni_solved_) v = {none, none, 0};
+}
 
 double WheelLegPlant::omni_share(const std::array<SpringJointState, wheel_leg_joints>& leg) const {
   // link 2's inclination alpha = theta1 + theta2: as the knee bends (alpha < 0) the omni wheel,
@@ -209,13 +212,17 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
   struct Contact {
     double px, py, ex, ey, v_along, v_across, n_rubber, n_omni;
   };
-  std::array<Contact, legs> at{};
-  // every drive's torque balance: the rubber wheels', the hips', the spring joints' motors
+  std::array<Contact, legs> at;
+  // every drive's torque balance (the rubber wheels', the hips', the spring joints' motors),
+  // where each search starts, and which of the hips and joints must search (the others are as
+  // last solved)
   std::array<WheelBalance, legs> wheel_g;
   std::array<HipBalance, legs> hip_g;
   std::array<JointBalance, joints> joint_g;
-  std::array<double, legs> wheel_guess, hip_guess;
-  std::array<double, joints> joint_guess;
+  std::array<double, legs> w_wheels, w_hips;
+  std::array<double, joints> w_motors;
+  std::array<bool, legs> search_hip;
+  std::array<bool, joints> search_joint;
   for (std::size_t L = 0; L < legs; ++L) {
     const WheelLegInputs::Leg& in = u.legs[L];
     Contact& a = at[L];
@@ -225,29 +232,37 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
     const double psi = s.theta_rad + s.hip_rad[L];
     a.ex = std::cos(psi), a.ey = std::sin(psi);
     a.v_along = vcx * a.ex + vcy * a.ey, a.v_across = -vcx * a.ey + vcy * a.ex;
-    const double w_omni = omni_share(s.joints[L]);
+    OmniShare& omni = omni_solved_[L];
+    const double theta1 = s.joints[L][0].theta_j_rad, theta2 = s.joints[L][1].theta_j_rad;
+    if (!(omni.theta1_rad == theta1 && omni.theta2_rad == theta2)) omni = {theta1, theta2, omni_share(s.joints[L])};
+    const double w_omni = omni.share;
     a.n_rubber = (1 - w_omni) * m_.leg_load_N[L], a.n_omni = w_omni * m_.leg_load_N[L];
     const double mu_n = m_.rubber_mu * a.n_rubber;
     wheel_g[L] = {TorqueCurve(m_.wheel, R, ws, in.wheel_V, in.wheel_on), mu_n, a.v_along, a.v_across * a.v_across + s0 * s0, r};
+    w_wheels[L] = s.drive_speed[L][0];
+    const std::array<double, 5> hip_from{in.hip_V, in.hip_on ? 1.0 : 0.0, mu_n, s.omega_rad_s, s.drive_speed[L][1]};
+    search_hip[L] = hip_solved_[L].from != hip_from;
     hip_g[L] = {TorqueCurve(m_.hip, R, ws, in.hip_V, in.hip_on), mu_n, s.omega_rad_s, a_p, s0};
-    wheel_guess[L] = s.drive_speed[L][0];
-    hip_guess[L] = s.drive_speed[L][1];
+    w_hips[L] = search_hip[L] ? s.drive_speed[L][1] : hip_solved_[L].w;
     for (std::size_t J = 0; J < wheel_leg_joints; ++J) {
+      const std::size_t n = L * wheel_leg_joints + J;
       const SpringJointState& q = s.joints[L][J];
-      joint_g[L * wheel_leg_joints + J] = {TorqueCurve(J == 0 ? m_.joint1 : m_.joint2, R, ws, in.joint_V[J], in.joint_on[J]),
-                                           K * (q.theta_m_rad - q.theta_j_rad), B, q.omega_j_rad_s};
-      joint_guess[L * wheel_leg_joints + J] = s.drive_speed[L][2 + J];
+      const double spring = K * (q.theta_m_rad - q.theta_j_rad);
+      const std::array<double, 5> joint_from{in.joint_V[J], in.joint_on[J] ? 1.0 : 0.0, spring, q.omega_j_rad_s, s.drive_speed[L][2 + J]};
+      search_joint[n] = joint_solved_[n].from != joint_from;
+      joint_g[n] = {TorqueCurve(J == 0 ? m_.joint1 : m_.joint2, R, ws, in.joint_V[J], in.joint_on[J]), spring, B, q.omega_j_rad_s};
+      w_motors[n] = search_joint[n] ? s.drive_speed[L][2 + J] : joint_solved_[n].w;
     }
   }
   // the drives' quasi-static speeds: the roots of their balances, from the last ones found
-  const std::array<double, legs> w_wheels = decreasing_roots(wheel_g, wheel_guess);
-  const std::array<double, legs> w_hips = decreasing_roots(hip_g, hip_guess);
-  const std::array<double, joints> w_motors = decreasing_roots(joint_g, joint_guess);
+  decreasing_roots(wheel_g, w_wheels, std::array<bool, legs>{true, true, true, true});
+  decreasing_roots(hip_g, w_hips, search_hip);
+  decreasing_roots(joint_g, w_motors, search_joint);
 
   for (std::size_t L = 0; L < legs; ++L) {
     const WheelLegInputs::Leg& in = u.legs[L];
     const Contact& a = at[L];
-    const double mu_n = m_.rubber_mu * a.n_rubber;
+    const double mu_n = wheel_g[L].mu_n;
     // the rubber wheel's contact force at its speed
     const double w_wheel = w_wheels[L];
     d.wheel_rad[L] = w_wheel;
@@ -264,12 +279,17 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
     f_along += fo_along;
     f_across += fo_across;
 
-    // the hip's scrub at its speed
+    // the hip's power and scrub at its speed
+    Solved& hip = hip_solved_[L];
     const double w_hip = w_hips[L];
-    const DriveAt hip = drive_at(m_.hip, R, ws, in.hip_V, in.hip_on, w_hip);
-    const double edge = a_p * (s.omega_rad_s + w_hip);
-    const double scrub_Nm = a_p > 0 ? -mu_n * a_p * edge / std::sqrt(edge * edge + s0 * s0) : 0.0;
-    slip_W -= scrub_Nm * (s.omega_rad_s + w_hip);
+    if (search_hip[L]) {
+      const DriveAt p = drive_at(m_.hip, R, ws, in.hip_V, in.hip_on, w_hip);
+      const double edge = a_p * (s.omega_rad_s + w_hip);
+      const double scrub_Nm = a_p > 0 ? -mu_n * a_p * edge / std::sqrt(edge * edge + s0 * s0) : 0.0;
+      hip = {{in.hip_V, in.hip_on ? 1.0 : 0.0, mu_n, s.omega_rad_s, s.drive_speed[L][1]},
+             w_hip, p.current_A, p.electrical_W, p.copper_W, p.friction_W, scrub_Nm};
+    }
+    slip_W -= hip.scrub_Nm * (s.omega_rad_s + w_hip);
     d.hip_rad[L] = w_hip;
     d.drive_speed[L][1] = w_hip;
 
@@ -277,7 +297,7 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
     const double gx = f_along * a.ex - f_across * a.ey, gy = f_along * a.ey + f_across * a.ex;
     fx += gx;
     fy += gy;
-    tz += a.px * gy - a.py * gx + scrub_Nm;
+    tz += a.px * gy - a.py * gx + hip.scrub_Nm;
 
     d.electrical_J += wheel.electrical_W + hip.electrical_W;
     d.copper_J += wheel.copper_W + hip.copper_W;
@@ -286,21 +306,27 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
 
     // the spring joints: the motor side at its speed drives the spring, the damper and the link
     for (std::size_t J = 0; J < wheel_leg_joints; ++J) {
+      const std::size_t n = L * wheel_leg_joints + J;
       const SpringJointState& q = s.joints[L][J];
-      const double spring = joint_g[L * wheel_leg_joints + J].spring;
-      const double w_m = w_motors[L * wheel_leg_joints + J];
+      const double spring = joint_g[n].spring;
+      const double w_m = w_motors[n];
+      Solved& motor = joint_solved_[n];
+      if (search_joint[n]) {
+        const DriveAt p = drive_at(J == 0 ? m_.joint1 : m_.joint2, R, ws, in.joint_V[J], in.joint_on[J], w_m);
+        motor = {{in.joint_V[J], in.joint_on[J] ? 1.0 : 0.0, spring, q.omega_j_rad_s, s.drive_speed[L][2 + J]},
+                 w_m, p.current_A, p.electrical_W, p.copper_W, p.friction_W, 0};
+      }
       d.drive_speed[L][2 + J] = w_m;
-      const DriveAt dm = drive_at(J == 0 ? m_.joint1 : m_.joint2, R, ws, in.joint_V[J], in.joint_on[J], w_m);
       const double damper = B * (w_m - q.omega_j_rad_s);
       d.joints[L][J].theta_m_rad = w_m;
       d.joints[L][J].theta_j_rad = q.omega_j_rad_s;
       d.joints[L][J].omega_j_rad_s = (spring + damper + u.joint_load_Nm[L][J]) / m_.link_inertia_kgm2;
-      d.electrical_J += dm.electrical_W;
-      d.copper_J += dm.copper_W;
-      d.friction_J += dm.friction_W;
+      d.electrical_J += motor.electrical_W;
+      d.copper_J += motor.copper_W;
+      d.friction_J += motor.friction_W;
       d.damping_J += damper * (w_m - q.omega_j_rad_s);
       d.push_J += u.joint_load_Nm[L][J] * q.omega_j_rad_s;
-      if (out) out->legs[L].joint[J] = {w_m, dm.current_A};
+      if (out) out->legs[L].joint[J] = {w_m, motor.current_A};
     }
     if (out) {
       WheelLegOutputs::Leg& o = out->legs[L];
@@ -325,7 +351,7 @@ void WheelLegPlant::advance(WheelLegState& s, const WheelLegInputs& u, double h)
   rates(plus(s, 0.5 * h, k1), u, k2, nullptr);
   rates(plus(s, 0.5 * h, k2), u, k3, nullptr);
   rates(plus(s, h, k3), u, k4, nullptr);
-  // s += h/6 (k1 + 2 k2 + 2 k3 + k4)
+  // s += h/6 (k1 + 2 k2 + 2 k3 + k4), one term after the other
   each_field(s, k1, [h](double& y, const double& d) { y += h / 6 * d; });
   each_field(s, k2, [h](double& y, const double& d) { y += h / 3 * d; });
   each_field(s, k3, [h](double& y, const double& d) { y += h / 3 * d; });
