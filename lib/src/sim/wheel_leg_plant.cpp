@@ -163,6 +163,7 @@ WheelLegPlant::WheelLegPlant(const WheelLegModel& m) : m_(m) {
   for (Solved& v : hip_solved_) v = {{none, none, none, none, none}, 0, 0, 0, 0, 0, 0};
   for (Solved& v : joint_solved_) v = {{none, none, none, none, none}, 0, 0, 0, 0, 0, 0};
   for (OmniShare& v : omni_solved_) v = {none, none, 0};
+  for (HipAngle& v : hip_angle_) v = {none, 0, 0};
 }
 
 double WheelLegPlant::omni_share(const std::array<SpringJointState, wheel_leg_joints>& leg) const {
@@ -199,7 +200,8 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
   const kin::Model& k = m_.kin;
   const double R = m_.R_ohm, ws = m_.friction_speed_rad_s, s0 = m_.slip_speed_mps, r = k.wheel_radius_m;
   const double a_p = m_.scrub_radius_m, K = m_.spring_K_Nm_per_rad, B = m_.spring_B_Nms_per_rad;
-  d = WheelLegState{};
+  // every rate is set below, the energy books summed from zero
+  d.electrical_J = d.copper_J = d.friction_J = d.damping_J = d.slip_J = 0;
   d.x_m = s.vx_mps;
   d.y_m = s.vy_mps;
   d.theta_rad = s.omega_rad_s;
@@ -208,7 +210,8 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
   d.push_J = u.push_x_N * s.vx_mps + u.push_y_N * s.vy_mps + u.push_Nm * s.omega_rad_s;
 
   // each leg's contact: the hip point in the world and its velocity (section 2.5), along and
-  // across the wheel's heading psi = theta + theta0, and the leg's weight on its two wheels
+  // across the wheel's heading psi = theta + theta0 (its cosine and sine by the sum of the two
+  // angles'), and the leg's weight on its two wheels
   struct Contact {
     double px, py, ex, ey, v_along, v_across, n_rubber, n_omni;
   };
@@ -229,8 +232,9 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
     a.px = c * k.p_leg_body[L].x() - sn * k.p_leg_body[L].y();
     a.py = sn * k.p_leg_body[L].x() + c * k.p_leg_body[L].y();
     const double vcx = s.vx_mps - s.omega_rad_s * a.py, vcy = s.vy_mps + s.omega_rad_s * a.px;
-    const double psi = s.theta_rad + s.hip_rad[L];
-    a.ex = std::cos(psi), a.ey = std::sin(psi);
+    HipAngle& hip_angle = hip_angle_[L];
+    if (!(hip_angle.rad == s.hip_rad[L])) hip_angle = {s.hip_rad[L], std::cos(s.hip_rad[L]), std::sin(s.hip_rad[L])};
+    a.ex = c * hip_angle.cos - sn * hip_angle.sin, a.ey = sn * hip_angle.cos + c * hip_angle.sin;
     a.v_along = vcx * a.ex + vcy * a.ey, a.v_across = -vcx * a.ey + vcy * a.ex;
     OmniShare& omni = omni_solved_[L];
     const double theta1 = s.joints[L][0].theta_j_rad, theta2 = s.joints[L][1].theta_j_rad;

@@ -103,8 +103,8 @@ class WheelLegPlant {
   // the last solve of each hip and spring-joint drive, kept with what it was solved from (voltage,
   // driver on, the load's terms, the search's start) and reused while that is bitwise the same:
   // a joint holding its posture or a hip not steering gives the same speed and power without its
-  // search. The same for each leg's omni share and its link angles. So a plant, const as it is,
-  // is not to be stepped from two threads at once.
+  // search. The same for each leg's omni share and its link angles, and the cosine and sine of
+  // its hip angle. So a plant, const as it is, is not to be stepped from two threads at once.
   struct Solved {
     std::array<double, 5> from;
     double w, current_A, electrical_W, copper_W, friction_W, scrub_Nm;
@@ -114,7 +114,11 @@ class WheelLegPlant {
   };
   mutable std::array<Solved, kin::leg_count> hip_solved_;
   mutable std::array<Solved, kin::leg_count * wheel_leg_joints> joint_solved_;
+  struct HipAngle {
+    double rad, cos, sin;
+  };
   mutable std::array<OmniShare, kin::leg_count> omni_solved_;
+  mutable std::array<HipAngle, kin::leg_count> hip_angle_;
 };
 
 } // namespace rig::sim
