@@ -18,30 +18,28 @@ namespace {
 
 constexpr double g_mps2 = 9.80665;
 
-// every field of a state, paired with the same field of another
-template <class A, class B, class F>
-void each_field(A& a, B& b, F f) {
-  f(a.x_m, b.x_m), f(a.y_m, b.y_m), f(a.theta_rad, b.theta_rad);
-  f(a.vx_mps, b.vx_mps), f(a.vy_mps, b.vy_mps), f(a.omega_rad_s, b.omega_rad_s);
-  for (int l = 0; l < kin::leg_count; ++l) {
-    const auto L = static_cast<std::size_t>(l);
-    f(a.hip_rad[L], b.hip_rad[L]);
-    f(a.wheel_rad[L], b.wheel_rad[L]);
-    for (int j = 0; j < wheel_leg_joints; ++j) {
-      const auto J = static_cast<std::size_t>(j);
-      f(a.joints[L][J].theta_m_rad, b.joints[L][J].theta_m_rad);
-      f(a.joints[L][J].theta_j_rad, b.joints[L][J].theta_j_rad);
-      f(a.joints[L][J].omega_j_rad_s, b.joints[L][J].omega_j_rad_s);
+// every field of a state, with the same field of the others
+template <class F, class A, class... B>
+void each_field(F f, A& a, B&... b) {
+  f(a.x_m, b.x_m...), f(a.y_m, b.y_m...), f(a.theta_rad, b.theta_rad...);
+  f(a.vx_mps, b.vx_mps...), f(a.vy_mps, b.vy_mps...), f(a.omega_rad_s, b.omega_rad_s...);
+  for (std::size_t L = 0; L < kin::leg_count; ++L) {
+    f(a.hip_rad[L], b.hip_rad[L]...);
+    f(a.wheel_rad[L], b.wheel_rad[L]...);
+    for (std::size_t J = 0; J < wheel_leg_joints; ++J) {
+      f(a.joints[L][J].theta_m_rad, b.joints[L][J].theta_m_rad...);
+      f(a.joints[L][J].theta_j_rad, b.joints[L][J].theta_j_rad...);
+      f(a.joints[L][J].omega_j_rad_s, b.joints[L][J].omega_j_rad_s...);
     }
   }
-  f(a.electrical_J, b.electrical_J), f(a.push_J, b.push_J), f(a.copper_J, b.copper_J);
-  f(a.friction_J, b.friction_J), f(a.damping_J, b.damping_J), f(a.slip_J, b.slip_J);
+  f(a.electrical_J, b.electrical_J...), f(a.push_J, b.push_J...), f(a.copper_J, b.copper_J...);
+  f(a.friction_J, b.friction_J...), f(a.damping_J, b.damping_J...), f(a.slip_J, b.slip_J...);
 }
 
 // y = x + a d, field by field; the drives' speeds as the rates d found them
 WheelLegState plus(const WheelLegState& x, double a, const WheelLegState& d) {
   WheelLegState y = x;
-  each_field(y, d, [a](double& yi, const double& di) { yi += a * di; });
+  each_field([a](double& yi, const double& di) { yi += a * di; }, y, d);
   y.drive_speed = d.drive_speed;
   return y;
 }
@@ -216,14 +214,14 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
     double px, py, ex, ey, v_along, v_across, n_rubber, n_omni;
   };
   std::array<Contact, legs> at;
-  // every drive's torque balance (the rubber wheels', the hips', the spring joints' motors),
-  // where each search starts, and which of the hips and joints must search (the others are as
-  // last solved)
+  // every drive's torque balance (the rubber wheels', the hips', the spring joints' motors; a
+  // hip's or joint's only where it must search, the others are as last solved) and where each
+  // search starts
   std::array<WheelBalance, legs> wheel_g;
   std::array<HipBalance, legs> hip_g;
   std::array<JointBalance, joints> joint_g;
   std::array<double, legs> w_wheels, w_hips;
-  std::array<double, joints> w_motors;
+  std::array<double, joints> w_motors, springs;
   std::array<bool, legs> search_hip;
   std::array<bool, joints> search_joint;
   for (std::size_t L = 0; L < legs; ++L) {
@@ -246,15 +244,15 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
     w_wheels[L] = s.drive_speed[L][0];
     const std::array<double, 5> hip_from{in.hip_V, in.hip_on ? 1.0 : 0.0, mu_n, s.omega_rad_s, s.drive_speed[L][1]};
     search_hip[L] = hip_solved_[L].from != hip_from;
-    hip_g[L] = {TorqueCurve(m_.hip, R, ws, in.hip_V, in.hip_on), mu_n, s.omega_rad_s, a_p, s0};
+    if (search_hip[L]) hip_g[L] = {TorqueCurve(m_.hip, R, ws, in.hip_V, in.hip_on), mu_n, s.omega_rad_s, a_p, s0};
     w_hips[L] = search_hip[L] ? s.drive_speed[L][1] : hip_solved_[L].w;
     for (std::size_t J = 0; J < wheel_leg_joints; ++J) {
       const std::size_t n = L * wheel_leg_joints + J;
       const SpringJointState& q = s.joints[L][J];
-      const double spring = K * (q.theta_m_rad - q.theta_j_rad);
+      const double spring = springs[n] = K * (q.theta_m_rad - q.theta_j_rad);
       const std::array<double, 5> joint_from{in.joint_V[J], in.joint_on[J] ? 1.0 : 0.0, spring, q.omega_j_rad_s, s.drive_speed[L][2 + J]};
       search_joint[n] = joint_solved_[n].from != joint_from;
-      joint_g[n] = {TorqueCurve(J == 0 ? m_.joint1 : m_.joint2, R, ws, in.joint_V[J], in.joint_on[J]), spring, B, q.omega_j_rad_s};
+      if (search_joint[n]) joint_g[n] = {TorqueCurve(J == 0 ? m_.joint1 : m_.joint2, R, ws, in.joint_V[J], in.joint_on[J]), spring, B, q.omega_j_rad_s};
       w_motors[n] = search_joint[n] ? s.drive_speed[L][2 + J] : joint_solved_[n].w;
     }
   }
@@ -312,7 +310,7 @@ void WheelLegPlant::rates(const WheelLegState& s, const WheelLegInputs& u, Wheel
     for (std::size_t J = 0; J < wheel_leg_joints; ++J) {
       const std::size_t n = L * wheel_leg_joints + J;
       const SpringJointState& q = s.joints[L][J];
-      const double spring = joint_g[n].spring;
+      const double spring = springs[n];
       const double w_m = w_motors[n];
       Solved& motor = joint_solved_[n];
       if (search_joint[n]) {
@@ -356,10 +354,13 @@ void WheelLegPlant::advance(WheelLegState& s, const WheelLegInputs& u, double h)
   rates(plus(s, 0.5 * h, k2), u, k3, nullptr);
   rates(plus(s, h, k3), u, k4, nullptr);
   // s += h/6 (k1 + 2 k2 + 2 k3 + k4), one term after the other
-  each_field(s, k1, [h](double& y, const double& d) { y += h / 6 * d; });
-  each_field(s, k2, [h](double& y, const double& d) { y += h / 3 * d; });
-  each_field(s, k3, [h](double& y, const double& d) { y += h / 3 * d; });
-  each_field(s, k4, [h](double& y, const double& d) { y += h / 6 * d; });
+  const double h6 = h / 6, h3 = h / 3;
+  each_field([h6, h3](double& y, const double& d1, const double& d2, const double& d3, const double& d4) {
+    y += h6 * d1;
+    y += h3 * d2;
+    y += h3 * d3;
+    y += h6 * d4;
+  }, s, k1, k2, k3, k4);
   s.drive_speed = k4.drive_speed;
 }
 
