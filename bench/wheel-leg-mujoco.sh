@@ -3,7 +3,9 @@
 # stop, physics at the model's 1 ms step, a log row every main-board tick, timed by rig; and the
 # robot as MJCF (bench-wheel-leg-mujoco writes it from the same model file) stepped as many times
 # by MuJoCo's default solver. Prints microseconds per physics step, rig's real-time factor and the
-# steps-per-second ratio. Medians of RUNS runs each, alternating.
+# steps-per-second ratio. Medians of RUNS runs each, alternating; CPU time (rig: user + system
+# of the whole process; MuJoCo: of its stepping), as on a shared machine the wall clock counts
+# the other jobs too.
 # Usage: bench/wheel-leg-mujoco.sh [BUILD_DIR [RUNS]]   (default ../build, 11)
 set -euo pipefail
 source "$(dirname "$0")/setup.sh" "${1:-../build}"
@@ -21,10 +23,11 @@ steps=$(python3 -c "print(round($sim_s / $step_s))")
 median() { sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
 : > "$work/rig"; : > "$work/mujoco"
 for _ in $(seq "$runs"); do
-  s=$(date +%s%N)
-  "$sim" wheel-leg --path line --from 0,0 --to 4,1 -o "$work/run.csv"
-  e=$(date +%s%N)
-  echo $(((e - s) / 1000)) >> "$work/rig"
+  python3 -c 'import resource, subprocess, sys
+cpu = lambda r: r.ru_utime + r.ru_stime
+before = cpu(resource.getrusage(resource.RUSAGE_CHILDREN))
+subprocess.run(sys.argv[1:], check=True)
+print(round((cpu(resource.getrusage(resource.RUSAGE_CHILDREN)) - before) * 1e6))' "$sim" wheel-leg --path line --from 0,0 --to 4,1 -o "$work/run.csv" >> "$work/rig"
   "$mj" wheel-leg "$steps" | awk '{ printf "%d\n", $2 * 1e6 }' >> "$work/mujoco"
 done
 rig_us=$(median < "$work/rig"); mj_us=$(median < "$work/mujoco")
@@ -32,7 +35,7 @@ python3 - "$rig_us" "$mj_us" "$steps" "$sim_s" <<'PY'
 import sys
 rig, mj, steps, sim_s = float(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
 print(f"the line to its stop: {sim_s:.3f} s simulated, {steps} physics steps")
-print(f"| simulator | wall, ms | us per step | steps/s | real-time factor |")
+print(f"| simulator | CPU, ms | us per step | steps/s | real-time factor |")
 print(f"|---|---|---|---|---|")
 print(f"| sim-run wheel-leg (whole program: model, boards, log) | {rig/1e3:.1f} | {rig/steps:.2f} | {steps/rig*1e6:.0f} | {sim_s/rig*1e6:.0f}x |")
 print(f"| MuJoCo mj_step (stepping only) | {mj/1e3:.1f} | {mj/steps:.2f} | {steps/mj*1e6:.0f} | {sim_s/mj*1e6:.0f}x |")

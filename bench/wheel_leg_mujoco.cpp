@@ -9,8 +9,9 @@
 // viscous friction as joint damping. The wheels are driven at a constant voltage while the
 // hips and joints hold: a run of the same length as the Table 7 line.
 // usage: bench-wheel-leg-mujoco [MODEL [STEPS [MJCF_OUT]]]   prints: steps, seconds, us/step
-#include <chrono>
+// (the stepping's CPU time: on a shared machine the wall clock counts the other jobs too)
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -146,9 +147,9 @@ int main(int argc, char** argv) {
     mjData* md = mj_makeData(mm);
     // the wheels at the torque a third of the supply gives at standstill, the other drives off
     for (int l = 0; l < 4; ++l) md->ctrl[4 * l] = m.wheel.k_Nm_per_A * (m.supply_V / 3) / m.R_ohm;
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();
     for (long n = 0; n < steps; ++n) mj_step(mm, md);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     std::printf("%ld %.6f %.3f %d %.4f\n", steps, s, 1e6 * s / static_cast<double>(steps), md->ncon, md->qpos[0]);
     mj_deleteData(md);
     mj_deleteModel(mm);
