@@ -104,7 +104,8 @@ class WheelLegPlant {
   // driver on, the load's terms, the search's start) and reused while that is bitwise the same:
   // a joint holding its posture or a hip not steering gives the same speed and power without its
   // search. The same for each leg's omni share and its link angles, and the cosine and sine of
-  // its hip angle. So a plant, const as it is, is not to be stepped from two threads at once.
+  // its hip angle. The model, held by reference, is taken not to change under the plant; and a
+  // plant, const as it is, is not to be stepped from two threads at once.
   struct Solved {
     std::array<double, 5> from;
     double w, current_A, electrical_W, copper_W, friction_W, scrub_Nm;
