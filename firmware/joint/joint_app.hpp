@@ -33,7 +33,7 @@ template <class S>
 struct Config {
   rigfw::BoardConfig board{0}; //!< no countdown: the main board sequences its joints
   Gains<S> gains;              //!< designed at period_us
-  uint32_t period_us = 5000;   //!< control period T (> 0; joint-lqi is designed at 200 Hz)
+  uint32_t period_us = 5000;   //!< control period T (> 0; joint1-lqi and joint2-lqi are designed at 200 Hz)
   S supply_V = S(12);          //!< the driver's supply (12 V motors, DRV8871): |u| is limited to it
   //! |theta_m - theta_j| beyond which the spring would be damaged. The paper gives no figure; set it
   //! from the spring's travel.
@@ -68,6 +68,7 @@ struct Telemetry {
   S theta_m_rad = S(0);        //!< motor-side angle
   S spring_extension_rad = S(0); //!< theta_m - theta_j
   S u_V = S(0);                //!< voltage commanded (0 with the motor off)
+  S integral_rad_s = S(0);     //!< the LQI's integrator z, the integrated theta_ref - theta_j
   bool limited = false;        //!< u_V is at the supply
 };
 
@@ -153,6 +154,7 @@ class App {
     S u[1];
     rigfw::state_space_step(law_, law_state_, v, u);
     tel_.u_V = u[0];
+    tel_.integral_rad_s = law_state_.x[0];
     tel_.limited = law_state_.limited;
     const S magnitude = u[0] < S(0) ? -u[0] : u[0];
     const S duty = config_.supply_V > S(0) ? magnitude / config_.supply_V : S(0);
@@ -173,6 +175,7 @@ class App {
     if (after == before) return;
     if (after == rigfw::BoardState::running) {
       rigfw::state_space_reset(law_state_);
+      tel_.integral_rad_s = law_state_.x[0];
       set_reference(tel_.theta_j_rad, S(0));
     } else {
       motor_off(io);

@@ -8,11 +8,14 @@
 //   A = 1,  B = T (1, 0, -1, 0, 0),  C = -K_integral,
 //   D = (K_s0 + K_s2, K_s1, -K_s0, -K_s1, -K_s2)
 // and u limited to the driver's supply, the integrator held while it is (anti-windup).
+// The board measures theta_j and theta_m only: omega_j is the backward difference of theta_j over
+// T (joint_app.hpp), so the loop that runs holds the last theta_j as one more state, and its poles
+// are not those of the design's A - B K but the ones lqi-gains reports as board_loop_poles.
 #include "rigfw/state_space.hpp"
 
 namespace joint {
 
-//! The gains `lqi-gains design joint-lqi` writes (rig.gains/1 or its C header: K_STATE, K_INTEGRAL),
+//! The gains `lqi-gains design joint1-lqi` (the upper joint) or `joint2-lqi` (the lower) writes (rig.gains/1 or its C header: K_STATE, K_INTEGRAL),
 //! designed at the board's control period.
 template <class S>
 struct Gains {

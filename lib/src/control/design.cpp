@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include "rig/control/board_loop.hpp"
 #include "rig/control/design.hpp"
 #include "rig/control/lqr.hpp"
 #include "rig/control/zoh.hpp"
@@ -55,10 +57,12 @@ Eigen::MatrixXd selection(const Node& integrate, const StateSpace& m, const std:
   return C;
 }
 
+std::vector<BoardRate> board_rates(const Node& root, const StateSpace& m);
+
 // weights, integrated outputs and time domain of a design on a known plant
 void read_options(const Document& doc, Design& d) {
   const Node root = doc.root();
-  root.keys({"name", "plant", "integrate", "weights", "dt", "discretization", "integral_scale"});
+  root.keys({"name", "plant", "integrate", "weights", "dt", "discretization", "integral_scale", "board_rates"});
   const StateSpace& m = d.plant.model;
   d.integrated.clear();
   if (const auto integrate = root.find("integrate")) {
@@ -99,16 +103,48 @@ void read_options(const Document& doc, Design& d) {
   if (d.discretization != "zoh" && d.discretization != "lqrd") root.at("discretization").refuse("expected \"zoh\" or \"lqrd\"");
   d.integral_scale = root.optional("integral_scale", 1.0);
   if (!(d.integral_scale > 0)) root.at("integral_scale").refuse("expected a number > 0");
+  d.board_rates = board_rates(root, m);
   d.source = doc.name;
+}
+
+// the states the board reads as backward differences: {"state": "measured state", ...}
+std::vector<BoardRate> board_rates(const Node& root, const StateSpace& m) {
+  std::vector<BoardRate> out;
+  const auto rates = root.find("board_rates");
+  if (!rates) return out;
+  if (!rates->is_object()) rates->refuse("expected an object naming, for each state the board does not measure, the state it differences");
+  const auto is_state = [&](const std::string& s) { return std::find(m.states.begin(), m.states.end(), s) != m.states.end(); };
+  for (const auto& [state, of] : rates->members()) {
+    if (!is_state(state)) rates->fail(fmt::format("\"{}\" is not a state of the plant (states: {})", state, fmt::join(m.states, ", ")));
+    const std::string measured = of.string();
+    if (!is_state(measured)) of.refuse(fmt::format("expected a state of the plant ({})", fmt::join(m.states, ", ")));
+    if (measured == state || rates->has(measured)) of.refuse("expected a measured state (one that is not itself read as a difference)");
+    out.push_back({state, measured});
+  }
+  return out;
+}
+
+// the design an alias document stands for: {"alias_of": "NAME"}, found in share/rig
+Document resolve_alias(const Document& doc) {
+  const Node root = doc.root();
+  const auto target = root.find("alias_of");
+  if (!target) return doc;
+  root.keys({"name", "alias_of"});
+  const std::string name = target->string();
+  Document real = io::load_data(name, io::DataKind::design, "rig.design/1");
+  if (real.root().has("alias_of")) target->refuse("expected the name of a design, not of another alias");
+  return real;
 }
 
 } // namespace
 
 Design read_design(const Document& doc) {
   io::require_schema(doc, "rig.design/1");
+  const Document real = resolve_alias(doc);
   Design d;
-  d.plant = plant_from_json(doc.root().at("plant"));
-  read_options(doc, d);
+  d.plant = plant_from_json(real.root().at("plant"));
+  read_options(real, d);
+  d.source = doc.name; // the name it was asked by, an alias's own
   return d;
 }
 
@@ -123,9 +159,11 @@ Design default_design(const Plant& plant) {
   Document doc = io::load_json(path.string());
   doc.name = plant.name + "-lqi";
   io::require_schema(doc, "rig.design/1");
+  const Document real = resolve_alias(doc);
   Design d;
   d.plant = plant;
-  read_options(doc, d);
+  read_options(real, d);
+  d.source = doc.name;
   return d;
 }
 
@@ -172,6 +210,14 @@ Gains design_gains(const Design& d) {
   }
   g.K_state = g.solution.K.leftCols(n);
   g.K_integral = d.integral_scale * g.solution.K.rightCols(p);
+  // the loop the board runs: its rates by backward differences over its period
+  g.board_rates = d.board_rates;
+  if (!d.board_rates.empty() && d.dt_s) {
+    std::vector<DifferencedState> differenced;
+    const auto index = [&](const std::string& s) { return static_cast<Eigen::Index>(std::find(m.states.begin(), m.states.end(), s) - m.states.begin()); };
+    for (const BoardRate& r : d.board_rates) differenced.push_back({index(r.state), index(r.of)});
+    g.board_loop_poles = sorted_eigenvalues(board_loop_matrix(m.A, m.B, d.C_integrated, g.K_state, g.K_integral, *d.dt_s, differenced));
+  }
   return g;
 }
 

@@ -7,6 +7,21 @@
 
 namespace rig::control {
 
+namespace {
+
+// poles as [re, im] pairs
+Eigen::VectorXcd complex_vector(const io::Node& poles) {
+  const std::vector<io::Node> items = poles.items(-1, "poles [re, im]");
+  Eigen::VectorXcd v(static_cast<Eigen::Index>(items.size()));
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Eigen::VectorXd z = items[i].vector(2);
+    v(static_cast<Eigen::Index>(i)) = {z(0), z(1)};
+  }
+  return v;
+}
+
+} // namespace
+
 io::OrderedJson gains_json(const Gains& g, const std::string& generator) {
   io::OrderedJson j;
   j["schema"] = "rig.gains/1";
@@ -23,6 +38,13 @@ io::OrderedJson gains_json(const Gains& g, const std::string& generator) {
   j["integral_scale"] = g.integral_scale;
   j["X"] = io::rows_json(g.solution.X);
   j["poles"] = io::complex_json(g.solution.poles);
+  // the loop the board runs, where it reads some states as backward differences
+  if (g.board_loop_poles.size() > 0) {
+    io::OrderedJson rates = io::OrderedJson::object();
+    for (const BoardRate& r : g.board_rates) rates[r.state] = r.of;
+    j["board_rates"] = rates;
+    j["board_loop_poles"] = io::complex_json(g.board_loop_poles);
+  }
   j["residual"] = g.solution.residual;
   j["iterations"] = g.solution.iterations;
   j["refinements"] = g.solution.refinements;
@@ -38,7 +60,7 @@ Gains read_gains(const io::Document& doc) {
   io::require_schema(doc, "rig.gains/1");
   const io::Node root = doc.root();
   root.keys({"plant", "method", "solver", "dt", "states", "inputs", "integrated", "K", "K_state", "K_integral", "integral_scale",
-             "X", "poles", "residual", "iterations", "refinements", "A", "B", "Q", "R", "generator", "design"});
+             "X", "poles", "board_rates", "board_loop_poles", "residual", "iterations", "refinements", "A", "B", "Q", "R", "generator", "design"});
   Gains g;
   g.plant = root.optional<std::string>("plant", "");
   g.method = root.optional<std::string>("method", "");
@@ -55,14 +77,10 @@ Gains read_gains(const io::Document& doc) {
   // the solve's record, where the file keeps it (files of other tools may hold only the gains)
   g.solution.K = root.has("K") ? root.at("K").matrix(m, n + p) : Eigen::MatrixXd(m, 0);
   if (const auto X = root.find("X")) g.solution.X = X->matrix(n + p, n + p);
-  if (const auto poles = root.find("poles")) {
-    const std::vector<io::Node> items = poles->items(-1, "poles [re, im]");
-    g.solution.poles.resize(static_cast<Eigen::Index>(items.size()));
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const Eigen::VectorXd z = items[i].vector(2);
-      g.solution.poles(static_cast<Eigen::Index>(i)) = {z(0), z(1)};
-    }
-  }
+  if (const auto poles = root.find("poles")) g.solution.poles = complex_vector(*poles);
+  if (const auto rates = root.find("board_rates"))
+    for (const auto& [state, of] : rates->members()) g.board_rates.push_back({state, of.string()});
+  if (const auto poles = root.find("board_loop_poles")) g.board_loop_poles = complex_vector(*poles);
   g.solution.residual = root.optional("residual", 0.0);
   g.solution.iterations = root.optional("iterations", 0);
   g.solution.refinements = root.optional("refinements", 0);

@@ -1,6 +1,7 @@
 // The gains as a C header for the boards (the rig.gains/1 document is gains_file.cpp's). Both
 // write the gain matrices through without_negligible(), so a decoupled plant's exact zeros print as 0.
 #include <cmath>
+#include <complex>
 #include <vector>
 
 #include <fmt/format.h>
@@ -52,6 +53,13 @@ std::string gains_header(const Gains& g, const HeaderOptions& o) {
                         fmt::join(g.inputs, ", "),
                         g.integrated.empty() ? std::string("none") : fmt::format("{}", fmt::join(g.integrated, ", ")),
                         g.integral_scale));
+  if (g.board_loop_poles.size() > 0) {
+    // the loop the board runs when it reads some states as backward differences
+    std::vector<std::string> rates, poles;
+    for (const BoardRate& r : g.board_rates) rates.push_back(fmt::format("{} by the backward difference of {}", r.state, r.of));
+    for (const std::complex<double>& z : g.board_loop_poles) poles.push_back(fmt::format("{:.6g}{:+.6g}i", z.real(), z.imag()));
+    h.comment(fmt::format("the board's loop ({}) has the poles {}", fmt::join(rates, ", "), fmt::join(poles, ", ")));
+  }
   const std::string states = h.count("STATES", g.K_state.cols());
   const std::string inputs = h.count("INPUTS", g.K_state.rows());
   const std::string integrated = h.count("INTEGRATED", g.K_integral.cols());

@@ -12,6 +12,7 @@ target_sources(rig PRIVATE
   src/control/place.cpp
   src/control/plant.cpp
   src/control/design.cpp
+  src/control/board_loop.cpp
   src/control/gains_output.cpp
   src/control/gains_file.cpp
   src/control/commands.cpp)

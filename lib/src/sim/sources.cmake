@@ -26,6 +26,7 @@ target_sources(rig PRIVATE
   src/sim/valve.cpp
   src/sim/wheel_leg_model.cpp
   src/sim/wheel_leg_job.cpp
+  src/sim/wheel_leg_joint_gains.cpp
   src/sim/wheel_leg_plant.cpp
   src/sim/wheel_leg_run.cpp
   src/sim/wheel_leg_scenario.cpp)

@@ -189,11 +189,11 @@ WheelLegModel parse_wheel_leg_model(const io::Document& doc) {
   read(contact, contact_fields, m);
 
   const io::Node boards = root.at("boards");
-  boards.keys({"physics_step_s", "joint_period_s", "hip_period_s", "main_period_s", "bus_latency_s", "joint_design",
+  boards.keys({"physics_step_s", "joint_period_s", "hip_period_s", "main_period_s", "bus_latency_s", "joint1_design", "joint2_design",
                "hip_kp_V_per_rad", "hip_kd_Vs_per_rad", "hip_derivative_filter_s", "wheel_kp_Vs_per_rad",
                "wheel_ki_V_per_rad", "wheel_feedforward_Vs_per_rad", "wheel_counts_per_turn"});
   read(boards, board_fields, m.boards);
-  m.boards.joint_design = marked(boards, "joint_design").string();
+  m.boards.joint_designs = {marked(boards, "joint1_design").string(), marked(boards, "joint2_design").string()};
   check_periods(boards, m.boards);
 
   const io::Node stance = root.at("stance");

@@ -18,7 +18,6 @@
 #include "hip/hip_app.hpp"
 #include "joint/joint_app.hpp"
 #include "mainboard/mainboard_app.hpp"
-#include "rig/control/design.hpp"
 #include "rig/io/data.hpp"
 #include "rig/io/error.hpp"
 #include "rig/io/json.hpp"
@@ -28,6 +27,7 @@
 #include "rig/sim/wheel_leg_plant.hpp"
 #include "righost/hip_host.hpp"
 #include "righost/joint_host.hpp"
+#include "wheel_leg_joint_gains.hpp"
 
 namespace rig::sim {
 
@@ -147,20 +147,6 @@ constexpr Column wheel_leg_columns[] = {
     {"slip_J", "J", phys<&WheelLegState::slip_J>},
 };
 #undef RIG_WHEEL_LEG_LEG_COLUMNS
-
-// the joint boards' LQI, designed by lqi-gains' own code for the boards' period
-joint::Gains<double> joint_gains(const WheelLegModel& m) {
-  const io::Document doc = io::load_data(m.boards.joint_design, io::DataKind::design);
-  const control::Gains g = control::design_gains(control::read_design(doc));
-  if (!g.dt_s || std::abs(*g.dt_s - m.boards.joint_period_s) > 1e-9)
-    fail_data(fmt::format("{}: the joint design is not discrete at the joint boards' period {} s", doc.name, m.boards.joint_period_s));
-  if (g.K_state.rows() != 1 || g.K_state.cols() != 3 || g.K_integral.size() != 1)
-    fail_data(fmt::format("{}: expected a design of one input on (theta_j, omega_j, theta_m) with one integrator", doc.name));
-  joint::Gains<double> out;
-  for (int i = 0; i < 3; ++i) out.K_state[i] = g.K_state(0, i);
-  out.K_integral = g.K_integral(0, 0);
-  return out;
-}
 
 // the path a line or arc command follows, for the errors of the true pose against it
 struct Path {
@@ -458,7 +444,7 @@ WheelLegSummary run_wheel_leg(const WheelLegModel& m, const WheelLegScenario& sc
   s->ref_pose = {settings.x0_m, settings.y0_m, settings.theta0_rad};
   const auto stance = kin::posture_to_joints(m.kin, kin::Posture{m.stance_height_m, 0, 0});
   joint::Config<double> jc;
-  jc.gains = joint_gains(m);
+  const std::array<joint::Gains<double>, wheel_leg_joints> gains{wheel_leg_joint_gains(m, 0), wheel_leg_joint_gains(m, 1)};
   jc.period_us = static_cast<std::uint32_t>(std::llround(m.boards.joint_period_s * 1e6));
   jc.supply_V = m.supply_V;
   jc.spring_extension_max_rad = m.spring_extension_max_rad;
@@ -469,6 +455,7 @@ WheelLegSummary run_wheel_leg(const WheelLegModel& m, const WheelLegScenario& sc
       s->phys.joints[Leg(l)][Leg(j)] = {theta, theta, 0};
       JointBoard& b = s->joints[Leg(l)][Leg(j)];
       b.host.link_encoder.counts = b.host.motor_encoder.counts = m.encoder_counts;
+      jc.gains = gains[Leg(j)];
       b.app.emplace(jc);
     }
     HipBoard& h = s->hips[Leg(l)];

@@ -110,14 +110,45 @@ TEST_CASE("the default design of --plant airsat is the thesis design") {
   CHECK(d.integrated == std::vector<std::string>{"x", "y", "theta"});
 }
 
-TEST_CASE("the non-rigid joint: a stable discrete LQI from its shipped design") {
-  const Design d = read_design(rig::io::load_json(rig::io::find_data("joint-lqi", rig::io::DataKind::design).string()));
-  const Gains g = design_gains(d);
-  REQUIRE(d.dt_s.has_value());
-  for (Eigen::Index i = 0; i < g.solution.poles.size(); ++i) CHECK(std::abs(g.solution.poles(i)) < 1.0);
-  CHECK(g.K_integral.cols() == 1);
-  CHECK(g.solution.residual < 1e-12);
+namespace {
+Design shipped(const char* name) {
+  rig::io::Document doc = rig::io::load_json(rig::io::find_data(name, rig::io::DataKind::design).string());
+  doc.name = name;
+  return read_design(doc);
 }
+} // namespace
+
+TEST_CASE("the two non-rigid joints: stable discrete LQIs from their shipped designs, and stable boards' loops") {
+  for (const char* name : {"joint1-lqi", "joint2-lqi"}) {
+    CAPTURE(name);
+    const Design d = shipped(name);
+    const Gains g = design_gains(d);
+    REQUIRE(d.dt_s.has_value());
+    for (Eigen::Index i = 0; i < g.solution.poles.size(); ++i) CHECK(std::abs(g.solution.poles(i)) < 1.0);
+    CHECK(g.K_integral.cols() == 1);
+    CHECK(g.solution.residual < 1e-12);
+    // the board reads omega_j as the difference of theta_j: one more pole, every one inside the circle
+    REQUIRE(g.board_rates.size() == 1);
+    CHECK(g.board_rates[0].state == "omega_j");
+    CHECK(g.board_rates[0].of == "theta_j");
+    REQUIRE(g.board_loop_poles.size() == 5);
+    for (Eigen::Index i = 0; i < g.board_loop_poles.size(); ++i) CHECK(std::abs(g.board_loop_poles(i)) < 1.0);
+  }
+  // the lower joint's motor (no planetary gear) is not the upper one's: other gains
+  CHECK(rig::test::rel_diff(design_gains(shipped("joint1-lqi")).solution.K, design_gains(shipped("joint2-lqi")).solution.K) > 0.1);
+}
+
+TEST_CASE("joint-lqi, the upper joint design's former name, is an alias: joint1-lqi's gains, under its own name") {
+  const Design alias = shipped("joint-lqi"), real = shipped("joint1-lqi");
+  CHECK(alias.source == "joint-lqi");
+  CHECK(alias.plant.name == real.plant.name);
+  const Gains a = design_gains(alias), b = design_gains(real);
+  CHECK(a.solution.K == b.solution.K);
+  CHECK(a.board_loop_poles == b.board_loop_poles);
+  // and as the default design of --plant joint
+  CHECK(design_gains(default_design(load_plant("joint"))).solution.K == b.solution.K);
+}
+
 
 namespace {
 std::string design_error(const std::string& text) {
@@ -130,6 +161,19 @@ std::string design_error(const std::string& text) {
   return {};
 }
 } // namespace
+
+TEST_CASE("board_rates: each names a state of the plant and a measured state; an alias holds nothing else") {
+  const std::string head = R"({"schema": "rig.design/1", "plant": {"A": [[0, 1], [0, 0]], "B": [[0], [1]], "states": ["p", "v"]},
+"weights": {"Q": [1, 1], "R": [1]}, "dt": 0.1, "board_rates": )";
+  CHECK(design_error(head + R"({"v": "p"}})").empty());
+  CHECK(design_error(head + R"({"w": "p"}})").find("/board_rates: \"w\" is not a state of the plant (states: p, v)") != std::string::npos);
+  CHECK(design_error(head + R"({"v": "q"}})").find("expected a state of the plant (p, v)") != std::string::npos);
+  CHECK(design_error(head + R"({"v": "v"}})").find("expected a measured state") != std::string::npos);
+  CHECK(design_error(head + R"({"v": "p", "p": "v"}})").find("expected a measured state") != std::string::npos);
+  CHECK(design_error(head + R"(["v", "p"]})").find("expected an object") != std::string::npos);
+  CHECK(design_error(R"({"schema": "rig.design/1", "alias_of": "joint1-lqi", "dt": 0.1})").find("unknown") != std::string::npos);
+  CHECK(design_error(R"({"schema": "rig.design/1", "alias_of": "joint-lqi"})").find("not of another alias") != std::string::npos);
+}
 
 TEST_CASE("a design document: duplicate and unknown keys refused at their line:col, in the design and its plant") {
   const std::string plant = R"({"A": [[0, 1], [0, 0]], "B": [[0], [1]]})";

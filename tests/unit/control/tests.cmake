@@ -2,6 +2,7 @@ rig_add_unit_tests(control
   ${CMAKE_CURRENT_LIST_DIR}/riccati_benchmarks_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/riccati_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/design_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/board_loop_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gains_output_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gains_file_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/zoh_test.cpp

@@ -16,7 +16,8 @@ rig_add_unit_tests(sim
   ${CMAKE_CURRENT_LIST_DIR}/joint_plant_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_run_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wheel_leg_plant_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/wheel_leg_run_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_leg_run_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_leg_joint_loop_test.cpp)
 target_compile_definitions(unit_sim PRIVATE RIG_SIM_FIXTURES="${CMAKE_CURRENT_LIST_DIR}/fixtures"
   RIG_CLI_CASES="${CMAKE_SOURCE_DIR}/tests/cli")
 # the stage tests reach the host hal through lib/src/sim's private headers

@@ -11,6 +11,12 @@
 
 namespace rig::control {
 
+//! A state the board does not measure but reads as the backward difference over dt of a
+//! measured one (the design's "board_rates": {"omega_j": "theta_j"}).
+struct BoardRate {
+  std::string state, of;
+};
+
 //! What to design: the plant, the weights, the outputs to integrate and the time domain.
 struct Design {
   Plant plant;
@@ -20,10 +26,12 @@ struct Design {
   std::optional<double> dt_s;            //!< discrete design when set
   std::string discretization = "zoh";    //!< with dt: "zoh" (weights taken as discrete) or "lqrd" (cost by Van Loan)
   double integral_scale = 1.0;           //!< multiplies K_integral after the solve (explicit; default none)
+  std::vector<BoardRate> board_rates;    //!< how the board reads the states it does not measure
   std::string source;                    //!< the document's name
 };
 
-//! Reads a rig.design/1 document; data errors name the member and the expectation.
+//! Reads a rig.design/1 document; data errors name the member and the expectation. A document
+//! with "alias_of" (and only a name and comments beside it) stands for the design it names.
 Design read_design(const io::Document& doc);
 //! The default design of a plant: the document "<plant>-lqi" in share/rig with its plant replaced.
 Design default_design(const Plant& plant);
@@ -37,6 +45,10 @@ struct Gains {
   RiccatiSolution solution;              //!< X, K (of the solve), poles, residual
   Eigen::MatrixXd K_state, K_integral;   //!< K_integral scaled by integral_scale
   double integral_scale = 1.0;
+  //! The design's board_rates and, for a discrete design that has them, the poles of the loop
+  //! the board runs on K_state and K_integral (rig/control/board_loop.hpp); empty otherwise.
+  std::vector<BoardRate> board_rates;
+  Eigen::VectorXcd board_loop_poles;
 };
 
 //! Solves a design: LQR or LQI, continuous or discrete.

@@ -26,7 +26,9 @@ struct WheelLegBoards {
   double hip_period_s = 0.01;        //!< the hip/wheel boards
   double main_period_s = 0.04;       //!< the main board (the tracker's period)
   double bus_latency_s = 0.01;       //!< from the main board's sending to the leg's boards' taking a reference
-  std::string joint_design;          //!< the rig.design/1 both joint boards' LQI comes from
+  //! The rig.design/1 each spring joint's boards take their LQI from: joint 1's (the upper joint,
+  //! joint1-lqi) and joint 2's (the lower, joint2-lqi).
+  std::array<std::string, 2> joint_designs;
   double hip_kp_V_per_rad = 0, hip_kd_Vs_per_rad = 0, hip_derivative_filter_s = 0;
   double wheel_kp_Vs_per_rad = 0, wheel_ki_V_per_rad = 0, wheel_feedforward_Vs_per_rad = 0;
   double wheel_counts_per_turn = 0;  //!< the wheel encoder's edges per wheel turn
