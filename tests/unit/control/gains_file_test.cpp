@@ -42,7 +42,7 @@ std::string error_of(const std::string& text) {
 } // namespace
 
 TEST_CASE("gains: written by lqi-gains, read back by control and by the simulator, equal") {
-  for (const char* name : {"airsat-lqi", "joint-lqi"}) {
+  for (const char* name : {"airsat-lqi", "joint1-lqi", "joint2-lqi"}) {
     CAPTURE(name);
     const Gains g = designed(name);
     const Gains r = read_gains(io::parse_json(written(g), "g.json"));
@@ -58,6 +58,12 @@ TEST_CASE("gains: written by lqi-gains, read back by control and by the simulato
     CHECK(r.solution.K == without_negligible(g.solution.K));
     CHECK(r.solution.X == g.solution.X);
     CHECK(r.solution.poles == g.solution.poles);
+    CHECK(r.board_loop_poles == g.board_loop_poles);
+    REQUIRE(r.board_rates.size() == g.board_rates.size());
+    for (std::size_t i = 0; i < g.board_rates.size(); ++i) {
+      CHECK(r.board_rates[i].state == g.board_rates[i].state);
+      CHECK(r.board_rates[i].of == g.board_rates[i].of);
+    }
     CHECK(r.solution.residual == g.solution.residual);
     CHECK(r.solution.iterations == g.solution.iterations);
     CHECK(r.solution.refinements == g.solution.refinements);

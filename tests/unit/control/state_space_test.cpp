@@ -11,7 +11,7 @@
 
 TEST_CASE("the joint's LQI as a state-space controller tracks a 0.3 rad step on the ZOH plant") {
   using namespace rig::control;
-  const Design d = read_design(rig::io::load_json(rig::io::find_data("joint-lqi", rig::io::DataKind::design).string()));
+  const Design d = read_design(rig::io::load_json(rig::io::find_data("joint1-lqi", rig::io::DataKind::design).string()));
   const Gains g = design_gains(d);
   const double dt = *d.dt_s;
   const auto zoh = c2d_zoh(d.plant.model.A, d.plant.model.B, dt);

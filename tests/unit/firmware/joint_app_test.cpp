@@ -69,7 +69,7 @@ struct JointModel {
   }
 };
 
-//! The gains `lqi-gains design joint-lqi` gives (200 Hz).
+//! The gains `lqi-gains design joint1-lqi` gives (200 Hz).
 joint::Config<double> config() {
   joint::Config<double> c;
   c.gains.K_state[0] = -153.28650258502537;
