@@ -57,7 +57,22 @@ Eigen::MatrixXd selection(const Node& integrate, const StateSpace& m, const std:
   return C;
 }
 
-std::vector<BoardRate> board_rates(const Node& root, const StateSpace& m);
+// the states the board reads as backward differences: {"state": "measured state", ...}
+std::vector<BoardRate> board_rates(const Node& root, const StateSpace& m) {
+  std::vector<BoardRate> out;
+  const auto rates = root.find("board_rates");
+  if (!rates) return out;
+  if (!rates->is_object()) rates->refuse("expected an object naming, for each state the board does not measure, the state it differences");
+  const auto is_state = [&](const std::string& s) { return std::find(m.states.begin(), m.states.end(), s) != m.states.end(); };
+  for (const auto& [state, of] : rates->members()) {
+    if (!is_state(state)) rates->fail(fmt::format("\"{}\" is not a state of the plant (states: {})", state, fmt::join(m.states, ", ")));
+    const std::string measured = of.string();
+    if (!is_state(measured)) of.refuse(fmt::format("expected a state of the plant ({})", fmt::join(m.states, ", ")));
+    if (measured == state || rates->has(measured)) of.refuse("expected a measured state (one that is not itself read as a difference)");
+    out.push_back({state, measured});
+  }
+  return out;
+}
 
 // weights, integrated outputs and time domain of a design on a known plant
 void read_options(const Document& doc, Design& d) {
@@ -105,23 +120,6 @@ void read_options(const Document& doc, Design& d) {
   if (!(d.integral_scale > 0)) root.at("integral_scale").refuse("expected a number > 0");
   d.board_rates = board_rates(root, m);
   d.source = doc.name;
-}
-
-// the states the board reads as backward differences: {"state": "measured state", ...}
-std::vector<BoardRate> board_rates(const Node& root, const StateSpace& m) {
-  std::vector<BoardRate> out;
-  const auto rates = root.find("board_rates");
-  if (!rates) return out;
-  if (!rates->is_object()) rates->refuse("expected an object naming, for each state the board does not measure, the state it differences");
-  const auto is_state = [&](const std::string& s) { return std::find(m.states.begin(), m.states.end(), s) != m.states.end(); };
-  for (const auto& [state, of] : rates->members()) {
-    if (!is_state(state)) rates->fail(fmt::format("\"{}\" is not a state of the plant (states: {})", state, fmt::join(m.states, ", ")));
-    const std::string measured = of.string();
-    if (!is_state(measured)) of.refuse(fmt::format("expected a state of the plant ({})", fmt::join(m.states, ", ")));
-    if (measured == state || rates->has(measured)) of.refuse("expected a measured state (one that is not itself read as a difference)");
-    out.push_back({state, measured});
-  }
-  return out;
 }
 
 // the design an alias document stands for: {"alias_of": "NAME"}, found in share/rig
@@ -214,7 +212,12 @@ Gains design_gains(const Design& d) {
   g.board_rates = d.board_rates;
   if (!d.board_rates.empty() && d.dt_s) {
     std::vector<DifferencedState> differenced;
-    const auto index = [&](const std::string& s) { return static_cast<Eigen::Index>(std::find(m.states.begin(), m.states.end(), s) - m.states.begin()); };
+    const auto index = [&](const std::string& s) {
+      const auto it = std::find(m.states.begin(), m.states.end(), s);
+      if (it == m.states.end())
+        fail_data(fmt::format("board_rates names \"{}\", not a state of the plant {} (states: {})", s, d.plant.name, fmt::join(m.states, ", ")), where);
+      return static_cast<Eigen::Index>(it - m.states.begin());
+    };
     for (const BoardRate& r : d.board_rates) differenced.push_back({index(r.state), index(r.of)});
     g.board_loop_poles = sorted_eigenvalues(board_loop_matrix(m.A, m.B, d.C_integrated, g.K_state, g.K_integral, *d.dt_s, differenced));
   }
