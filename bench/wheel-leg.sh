@@ -2,7 +2,7 @@
 # sim-run wheel-leg: Table 7's line tracked to the stop, physics at 1 kHz (RK4), a log row every
 # main-board period (40 ms), twelve board apps in the loop; and a 60 s body-twist table for a
 # steady figure. Prints the real-time factor and the microseconds per physics step (median over
-# runs, CPU time of the whole process: model, the joint LQI's design and the log included). Then Table 8's
+# runs, CPU time of the whole process: model, the two joint LQI designs and the log included). Then Table 8's
 # figures, aligned and from heading 0. No peer yet (the MuJoCo model of the same robot is not
 # written). Usage: bench/wheel-leg.sh [BUILD_DIR]   (default ../build)
 set -euo pipefail
