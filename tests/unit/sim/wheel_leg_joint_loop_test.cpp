@@ -15,7 +15,9 @@
 // memory (the last link angle it read, for its backward difference, and its integrator). The
 // encoders stay the 14-bit ones: a reading is exact at a whole count, so the angles the board
 // reads are placed at whole counts and perturbed by whole counts, and quantization never enters a
-// difference. The loop is then linear and the differences exact to rounding.
+// difference. The loop is then linear and the differences exact to rounding. What is left is the
+// simulator's RK4 at 1 ms against the exact ZOH lqi-gains takes: about 1e-7 here (a global error
+// of order h^4: with the physics step at the board's 5 ms it grows 5^4-fold, to 5e-5 and 2e-4).
 #include <doctest/doctest.h>
 
 #include <algorithm>
