@@ -143,6 +143,30 @@ TEST_CASE("a 0.3 rad step: tracked within 2 % in a second, at 200 Hz, the voltag
   CHECK(r.motor.enable);
 }
 
+TEST_CASE("the telemetry's integrator is the law's: z += T (theta_ref - theta_j) each period, held while limited") {
+  Rig r(config());
+  r.start();
+  CHECK(r.app.telemetry().integral_rad_s == 0.0);
+  const double ref = r.app.telemetry().theta_j_rad + 0.002;
+  r.app.set_reference(ref, 0.0);
+  int unlimited = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double z = r.app.telemetry().integral_rad_s;
+    const int periods = r.control_periods;
+    r.run_ms(5);
+    REQUIRE(r.control_periods == periods + 1);
+    const auto& t = r.app.telemetry();
+    if (t.limited) {
+      CHECK(t.integral_rad_s == z);
+    } else {
+      ++unlimited;
+      CHECK(t.integral_rad_s == doctest::Approx(z + 0.005 * (ref - t.theta_j_rad)).epsilon(1e-12));
+    }
+  }
+  CHECK(unlimited > 30);
+  CHECK(r.app.telemetry().integral_rad_s != 0.0);
+}
+
 TEST_CASE("entering RUNNING holds the link where it is") {
   Rig r(config());
   r.model.theta_j = r.model.theta_m = -0.2;
