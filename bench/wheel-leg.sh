@@ -2,7 +2,7 @@
 # sim-run wheel-leg: Table 7's line tracked to the stop, physics at 1 kHz (RK4), a log row every
 # main-board period (40 ms), twelve board apps in the loop; and a 60 s body-twist table for a
 # steady figure. Prints the real-time factor and the microseconds per physics step (median over
-# runs, CPU time of the whole process: its start, the model, the joint LQI's design and the log
+# runs, CPU time of the whole process: its start, the model, the two joint LQI designs and the log
 # included), and beside them the start-up and the microseconds per step of the loop alone (from a
 # run of one held second, 1000 steps: start-up + 1000 steps). Then Table 8's figures, aligned and
 # from heading 0. The peer, MuJoCo on the same robot, is bench/wheel-leg-mujoco.sh.
