@@ -58,6 +58,22 @@ double slow_heading_rate(const rigfw::LqiGains<double>& g, double inertia) {
   return (kw - std::sqrt(disc)) / (2 * inertia);
 }
 
+// the limit cycle of 7.2.1 before the push (the thesis: about 0.02 rad/s)
+void check_cycle_before(const rig::test::SimResult& r, const Push& push) {
+  const Window before = window(r, "omega", 8, push.t0);
+  CHECK(before.max_abs > 0.01);
+  CHECK(before.max_abs < 0.035);
+}
+
+// the push moves the heading well out of the band (the wheel's ramp takes seconds to stop it),
+// and from 30 s after it to the end of the run it is back: mean under 1 degree, maximum under 2
+void check_back_in_band(const rig::test::SimResult& r, const Push& push) {
+  CHECK(window(r, "e_theta", push.t0, push.t1 + 10).max_abs > 5 * deg);
+  const Window after = window(r, "e_theta", push.t1 + 30, run_s + 3);
+  CHECK(after.mean_abs < 1 * deg);
+  CHECK(after.max_abs < 2 * deg);
+}
+
 } // namespace
 
 TEST_CASE("chapter 7 push, Appendix A's trajectory weights: the cycle before, no wind-up after, the return at the design's rate") {
@@ -68,10 +84,7 @@ TEST_CASE("chapter 7 push, Appendix A's trajectory weights: the cycle before, no
     CAPTURE(scale);
     const auto g = rig::test::thesis_gains(scale);
     const auto r = run_sim(m, g, rig::test::hold_zero(run_s), sc);
-    // the limit cycle of 7.2.1 before the push (the thesis: about 0.02 rad/s)
-    const Window before = window(r, "omega", 8, push.t0);
-    CHECK(before.max_abs > 0.01);
-    CHECK(before.max_abs < 0.035);
+    check_cycle_before(r, push);
     CHECK(window(r, "e_theta", 8, push.t0).max_abs < 2 * deg);
     // after the push the body comes back without a cycle (the wind-up reading cycles at 0.028 rad/s)
     CHECK(window(r, "omega", push.t1 + 30, run_s).max_abs < 0.005);
@@ -95,15 +108,8 @@ TEST_CASE("chapter 7 push, Appendix A's zero-hold weights: the cycle before, the
     CAPTURE(scale);
     const auto g = rig::test::thesis_hold_gains(scale);
     const auto r = run_sim(m, g, rig::test::hold_zero(run_s), sc);
-    const Window before = window(r, "omega", 8, push.t0);
-    CHECK(before.max_abs > 0.01);
-    CHECK(before.max_abs < 0.035);
-    // the push moves it well out of the band first (the wheel's ramp takes seconds to stop it)
-    CHECK(window(r, "e_theta", push.t0, push.t1 + 10).max_abs > 5 * deg);
-    // from 30 s after the push to the end of the 120 s run: mean under 1 degree, maximum under 2
-    const Window after = window(r, "e_theta", push.t1 + 30, run_s + 3);
-    CHECK(after.mean_abs < 1 * deg);
-    CHECK(after.max_abs < 2 * deg);
+    check_cycle_before(r, push);
+    check_back_in_band(r, push);
     // the heading mode these weights give is fast (seconds), where the trajectory weights' is 69 s
     CHECK(1 / slow_heading_rate(g, m.inertia_kgm2) < 10);
   }
@@ -113,15 +119,8 @@ TEST_CASE("chapter 7 push, Table 7.1's weights (epsilon_theta = 1 rad): the head
   const rig::sim::Scenario sc = rig::sim::load_scenario("chapter7");
   const Push push = push_of(sc);
   const auto r = run_sim(rig::test::table71_gains(), rig::test::hold_zero(run_s), sc);
-  const Window before = window(r, "omega", 8, push.t0);
-  CHECK(before.max_abs > 0.01);
-  CHECK(before.max_abs < 0.035);
-  // from 30 s after the push to the end: mean under 1 degree, maximum under 2 degrees
-  const Window after = window(r, "e_theta", push.t1 + 30, run_s + 3);
-  CHECK(after.mean_abs < 1 * deg);
-  CHECK(after.max_abs < 2 * deg);
-  // and the push did move it well out of the band first
-  CHECK(window(r, "e_theta", push.t0, push.t1 + 10).max_abs > 5 * deg);
+  check_cycle_before(r, push);
+  check_back_in_band(r, push);
 }
 
 TEST_CASE("the other reading of 5.1.3 (a separate theoretical speed) winds up and keeps the heading off") {
