@@ -8,11 +8,12 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 set(RIG_FUZZ_SECONDS 5 CACHE STRING "seconds each fuzz.NAME smoke test fuzzes after its corpus")
 
-# rig_add_fuzz_target(NAME): fuzz/NAME.cpp linked with libFuzzer's driver, and its smoke test
+# rig_add_fuzz_target(NAME [LIBRARIES...]): fuzz/NAME.cpp linked with libFuzzer's driver, and its
+# smoke test
 function(rig_add_fuzz_target name)
   set(target fuzz_${name})
   add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-  target_link_libraries(${target} PRIVATE rig rigfw_host)
+  target_link_libraries(${target} PRIVATE rig rigfw_host ${ARGN})
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/firmware)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
@@ -22,4 +23,11 @@ function(rig_add_fuzz_target name)
   set_tests_properties(fuzz.${name} PROPERTIES ENVIRONMENT "RIG_SHARE=${CMAKE_SOURCE_DIR}/share/rig")
 endfunction()
 
+rig_add_fuzz_target(csv_reader)
+rig_add_fuzz_target(json_documents)
 rig_add_fuzz_target(cobs)
+rig_add_fuzz_target(frame_decoder)
+rig_add_fuzz_target(bus_script)
+rig_add_fuzz_target(ota_image)
+# the joint board's update, with its hal on the host (the emulated flash, libsodium's verifier)
+rig_add_fuzz_target(ota_update rigfw_joint PkgConfig::SODIUM)
