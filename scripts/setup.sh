@@ -4,10 +4,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# the build's dependencies (doc/design.md, Dependencies) and the test tools
+# the build's dependencies (doc/design.md, Dependencies) and the test tools (clang and its
+# sanitizer and libFuzzer runtimes for the sanitizer build)
 packages=(cmake make g++ pkg-config libeigen3-dev libcli11-dev libfmt-dev libboost-dev
   doctest-dev nlohmann-json3-dev libcairo2-dev fonts-dejavu-core mandoc dpkg-dev file libmujoco-dev libsodium-dev
-  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib)
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
