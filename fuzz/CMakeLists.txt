@@ -6,6 +6,10 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "RIG_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
+# the sanitizers' runtime is what every other program's coverage counters link against
+if(NOT RIG_SANITIZE)
+  message(FATAL_ERROR "RIG_FUZZ needs RIG_SANITIZE=ON")
+endif()
 set(RIG_FUZZ_SECONDS 5 CACHE STRING "seconds each fuzz.NAME smoke test fuzzes after its corpus")
 
 # rig_add_fuzz_target(NAME [LIBRARIES...]): fuzz/NAME.cpp linked with libFuzzer's driver, and its

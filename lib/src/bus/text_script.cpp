@@ -19,16 +19,21 @@ struct Word {
   std::size_t col; // from 1
 };
 
+// the blanks between words: a carriage return (a CRLF file's, or a stray one) is one, so no word
+// ever holds it (a value with one could never match what the board says)
+constexpr const char* blanks = " \t\r";
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
 std::vector<Word> words_of(const std::string& line) {
   std::vector<Word> words;
   std::size_t i = 0;
   while (i < line.size()) {
-    if (line[i] == ' ' || line[i] == '\t') {
+    if (is_blank(line[i])) {
       ++i;
       continue;
     }
     const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    while (i < line.size() && !is_blank(line[i])) ++i;
     words.push_back({line.substr(start, i - start), start + 1});
   }
   return words;
@@ -101,12 +106,11 @@ Script read_script(std::istream& in, const std::string& name) {
   Script script{name, {}};
   std::string raw;
   for (std::size_t n = 1; std::getline(in, raw); ++n) {
-    // the comment and the carriage return of a CRLF file are no part of the step
-    std::string line = raw.substr(0, raw.find('#'));
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    // the comment is no part of the step, nor are the blanks around it
+    const std::string line = raw.substr(0, raw.find('#'));
     auto words = words_of(line);
     if (words.empty()) continue;
-    const std::size_t end_col = line.find_last_not_of(" \t") + 2;
+    const std::size_t end_col = line.find_last_not_of(blanks) + 2;
     const LineReader r(script.name, n, words, end_col);
     ScriptStep step;
     step.line = n;

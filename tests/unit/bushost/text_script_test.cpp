@@ -47,6 +47,17 @@ TEST_CASE("every step kind, with comments, blank lines and CRLF ends") {
   CHECK(s.steps[4].command == "state");
 }
 
+TEST_CASE("a carriage return anywhere is a blank: no word holds one, and a step reads back from its text") {
+  // found by fuzz/bus_script.cpp (its corpus keeps the input): a CR inside a value was kept in it
+  CHECK(error_of("expect x_m 5.2++-0.0\r)reset\r\r\n") == "bus-send: s.txt:1:22: unexpected ')reset': expect takes FIELD VALUE [±TOL] [within S]");
+  const Script s = parse("expect state\ridle\r\r\n");
+  REQUIRE(s.steps.size() == 1);
+  CHECK(s.steps[0].field == "state");
+  CHECK(s.steps[0].value == "idle");
+  CHECK(s.steps[0].text == "expect state\ridle");
+  CHECK(parse(s.steps[0].text + "\n").steps[0].value == "idle");
+}
+
 TEST_CASE("the tolerance ±0 on a word is refused: a tolerance needs a number") {
   CHECK(error_of("expect state running ±0 within 4\n") == "bus-send: s.txt:1:14: value is 'running': a tolerance needs a number");
 }
