@@ -71,7 +71,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
   // written back and read again: the same names, the same numbers
   std::ostringstream out;
   {
-    rig::io::CsvWriter writer(out);
+    // a small hold: the writer's buffer is sized by it (32 MiB by default, slow to map per input)
+    rig::io::CsvWriter::Options wo;
+    wo.hold_bytes = 4096;
+    rig::io::CsvWriter writer(out, wo);
     writer.header(table.columns);
     std::vector<double> row(table.columns.size());
     for (std::size_t r = 0; r < table.rows(); ++r) {

@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
 
   // the board's decoder, on the first 256 bytes (zeros past a short input's end)
   std::uint8_t header[ota_header_bytes] = {};
-  std::memcpy(header, image.data(), image.size() < ota_header_bytes ? image.size() : ota_header_bytes);
+  if (!image.empty()) std::memcpy(header, image.data(), image.size() < ota_header_bytes ? image.size() : ota_header_bytes);
   OtaHeader h;
   const OtaHeaderStatus status = decode_ota_header(header, h);
   if (status == OtaHeaderStatus::ok) {
