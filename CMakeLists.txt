@@ -21,13 +21,6 @@ if(RIG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# libFuzzer targets (fuzz/): clang only, in the sanitizer tree; every object gets the fuzzer's
-# coverage counters, the targets alone link its driver
-option(RIG_FUZZ "build the libFuzzer targets (clang, with RIG_SANITIZE)" OFF)
-if(RIG_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
-  add_subdirectory(fuzz)
-endif()
 
 # every dependency comes from Debian's packages (see README: scripts/setup)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -47,6 +40,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 enable_testing()
+# libFuzzer targets (fuzz/): clang only, in the sanitizer tree; every object gets the fuzzer's
+# coverage counters, the targets alone link its driver
+option(RIG_FUZZ "build the libFuzzer targets (clang, with RIG_SANITIZE)" OFF)
+if(RIG_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_subdirectory(fuzz)
+endif()
 add_subdirectory(firmware)
 add_subdirectory(lib)
 add_subdirectory(cli)
