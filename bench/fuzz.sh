@@ -36,8 +36,8 @@ for name in "${targets[@]}"; do
   status=0
   "$tool" "${limit[@]}" -seed=1 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -dict="$src/dict/$name.dict" \
     -artifact_prefix="$long/artifacts/$name-" "$long/$name" "$src/corpus/$name" > "$log" 2>&1 || status=$?
-  execs=$(awk -F': *' '/stat::number_of_executed_units/ {print $2}' "$log" | tail -1)
-  rate=$(awk -F': *' '/stat::average_exec_per_sec/ {print $2}' "$log" | tail -1)
+  execs=$(awk '/^stat::number_of_executed_units:/ {print $2}' "$log" | tail -1)
+  rate=$(awk '/^stat::average_exec_per_sec:/ {print $2}' "$log" | tail -1)
   corpus=$(grep -o 'corp: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
   # libFuzzer stops at its first finding: which kind it was
   crashes=0 leaks=0 ubsan=0

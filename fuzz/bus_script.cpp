@@ -4,18 +4,14 @@
 // steps' own text, one a line, reads back to the same steps.
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <sstream>
 #include <string>
 
+#include "fuzz_check.hpp"
 #include "rig/bus/text_script.hpp"
 #include "rig/io/error.hpp"
 
 namespace {
-
-void check(bool ok) {
-  if (!ok) std::abort();
-}
 
 bool same_step(const rig::bus::ScriptStep& a, const rig::bus::ScriptStep& b) {
   return a.kind == b.kind && a.text == b.text && a.command == b.command && a.wait_s == b.wait_s && a.field == b.field &&
@@ -31,24 +27,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
   try {
     script = rig::bus::read_script(in, "fuzz.script");
   } catch (const rig::Error& e) {
-    check(e.code() == rig::Exit::data && e.where().file == "fuzz.script" && e.where().line >= 1);
+    FUZZ_CHECK(e.code() == rig::Exit::data && e.where().file == "fuzz.script" && e.where().line >= 1);
     return 0;
   }
   std::size_t last_line = 0;
   std::string again;
   for (const auto& s : script.steps) {
-    check(s.line > last_line);
+    FUZZ_CHECK(s.line > last_line);
     last_line = s.line;
-    check(!s.text.empty());
-    check(s.wait_s >= 0 && s.wait_s <= 3600);
-    if (s.within_s) check(*s.within_s >= 0 && *s.within_s <= 3600);
-    if (s.tolerance) check(*s.tolerance >= 0 && std::isfinite(*s.tolerance));
+    FUZZ_CHECK(!s.text.empty());
+    FUZZ_CHECK(s.wait_s >= 0 && s.wait_s <= 3600);
+    if (s.within_s) FUZZ_CHECK(*s.within_s >= 0 && *s.within_s <= 3600);
+    if (s.tolerance) FUZZ_CHECK(*s.tolerance >= 0 && std::isfinite(*s.tolerance));
     again += s.text + '\n';
   }
   // the steps as written read back to themselves
   std::istringstream in_again(again);
   const rig::bus::Script reread = rig::bus::read_script(in_again, "fuzz.script");
-  check(reread.steps.size() == script.steps.size());
-  for (std::size_t i = 0; i < reread.steps.size(); ++i) check(same_step(reread.steps[i], script.steps[i]));
+  FUZZ_CHECK(reread.steps.size() == script.steps.size());
+  for (std::size_t i = 0; i < reread.steps.size(); ++i) FUZZ_CHECK(same_step(reread.steps[i], script.steps[i]));
   return 0;
 }

@@ -4,40 +4,32 @@
 // and needs exactly n bytes of room; a block that decodes is the one encode writes for what it
 // decodes to (COBS is canonical once an empty last group after a full one is refused).
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <vector>
 
+#include "fuzz_check.hpp"
 #include "rigfw/cobs.hpp"
-
-namespace {
-
-void check(bool ok) {
-  if (!ok) std::abort();
-}
-
-} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
   // encode, then decode back
   std::vector<std::uint8_t> encoded(rigfw::cobs_max_encoded(n));
   const std::size_t w = rigfw::cobs_encode(data, n, encoded.data());
-  check(w >= 1 && w <= encoded.size());
-  check(std::memchr(encoded.data(), 0, w) == nullptr);
+  FUZZ_CHECK(w >= 1 && w <= encoded.size());
+  FUZZ_CHECK(std::memchr(encoded.data(), 0, w) == nullptr);
   std::vector<std::uint8_t> decoded(n + 1);
-  check(rigfw::cobs_decode(encoded.data(), w, decoded.data(), n) == static_cast<long>(n));
-  check(n == 0 || std::memcmp(decoded.data(), data, n) == 0);
-  if (n > 0) check(rigfw::cobs_decode(encoded.data(), w, decoded.data(), n - 1) == -1);
+  FUZZ_CHECK(rigfw::cobs_decode(encoded.data(), w, decoded.data(), n) == static_cast<long>(n));
+  FUZZ_CHECK(n == 0 || std::memcmp(decoded.data(), data, n) == 0);
+  if (n > 0) FUZZ_CHECK(rigfw::cobs_decode(encoded.data(), w, decoded.data(), n - 1) == -1);
 
   // the input as an encoded block: what decodes re-encodes to the same bytes (the empty block,
   // which decodes to nothing, is the one exception: encode writes "01" for nothing)
   std::vector<std::uint8_t> block(n + 1);
   const long m = rigfw::cobs_decode(data, n, block.data(), block.size());
   if (m >= 0 && n > 0) {
-    check(static_cast<std::size_t>(m) <= n);
+    FUZZ_CHECK(static_cast<std::size_t>(m) <= n);
     std::vector<std::uint8_t> again(rigfw::cobs_max_encoded(static_cast<std::size_t>(m)));
     const std::size_t k = rigfw::cobs_encode(block.data(), static_cast<std::size_t>(m), again.data());
-    check(k == n && std::memcmp(again.data(), data, n) == 0);
+    FUZZ_CHECK(k == n && std::memcmp(again.data(), data, n) == 0);
   }
   return 0;
 }

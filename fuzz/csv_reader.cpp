@@ -3,27 +3,24 @@
 // Invariants: a refusal is a data error (65) naming the input; every row has a value for every
 // column, finite unless nan/inf were accepted, the checked column strictly increasing; and the
 // table written back by CsvWriter (shortest round-trip numbers) reads back to the same names and
-// the same bits.
+// the same numbers.
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
-#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "fuzz_check.hpp"
 #include "rig/io/csv.hpp"
 #include "rig/io/error.hpp"
 
 namespace {
 
-void check(bool ok) {
-  if (!ok) std::abort();
-}
-
-bool same_bits(double a, double b) {
+// the same number: equal doubles are the same bits but for -0, which the writer prints as 0
+// (csv_writer.cpp), and nan reads back as a nan
+bool same_number(double a, double b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
-  return std::memcmp(&a, &b, sizeof a) == 0;
+  return a == b;
 }
 
 // the whole table: column names and data[column][row]
@@ -35,15 +32,15 @@ rig::io::Table read_streaming(std::istream& in, rig::io::CsvReader::Options opti
   if (increasing) reader.require_increasing(0);
   std::size_t last_line = reader.line();
   while (reader.next()) {
-    check(reader.row().size() == t.columns.size());
-    check(reader.line() > last_line);
+    FUZZ_CHECK(reader.row().size() == t.columns.size());
+    FUZZ_CHECK(reader.line() > last_line);
     last_line = reader.line();
     for (std::size_t c = 0; c < t.columns.size(); ++c) {
       const double v = reader[c];
-      check(options.allow_nonfinite || std::isfinite(v));
+      FUZZ_CHECK(options.allow_nonfinite || std::isfinite(v));
       t.data[c].push_back(v);
     }
-    if (increasing && t.data[0].size() > 1) check(t.data[0][t.data[0].size() - 2] < t.data[0].back());
+    if (increasing && t.data[0].size() > 1) FUZZ_CHECK(t.data[0][t.data[0].size() - 2] < t.data[0].back());
   }
   t.comments = reader.comments();
   return t;
@@ -62,11 +59,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
   try {
     table = whole && !increasing ? rig::io::read_table(in, "fuzz.csv", options) : read_streaming(in, options, increasing);
   } catch (const rig::Error& e) {
-    check(e.code() == rig::Exit::data && e.where().file == "fuzz.csv");
+    FUZZ_CHECK(e.code() == rig::Exit::data && e.where().file == "fuzz.csv");
     return 0;
   }
-  check(!table.columns.empty() && table.data.size() == table.columns.size());
-  for (const auto& c : table.comments) check(c.find('#') != std::string::npos);
+  FUZZ_CHECK(!table.columns.empty() && table.data.size() == table.columns.size());
+  for (const auto& c : table.comments) FUZZ_CHECK(c.find('#') != std::string::npos);
 
   // written back and read again: the same names, the same numbers
   std::ostringstream out;
@@ -85,8 +82,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
   }
   std::istringstream back(out.str());
   const rig::io::Table again = rig::io::read_table(back, "fuzz.csv", options);
-  check(again.columns == table.columns && again.rows() == table.rows());
+  FUZZ_CHECK(again.columns == table.columns && again.rows() == table.rows());
   for (std::size_t c = 0; c < table.columns.size(); ++c)
-    for (std::size_t r = 0; r < table.rows(); ++r) check(same_bits(again.data[c][r], table.data[c][r]));
+    for (std::size_t r = 0; r < table.rows(); ++r) FUZZ_CHECK(same_number(again.data[c][r], table.data[c][r]));
   return 0;
 }

@@ -6,11 +6,11 @@
 // frame re-encodes (encode_frame) to exactly the bytes it came from; the counters add up to the
 // blocks judged; lib's decoder hands out the same frames.
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <span>
 #include <vector>
 
+#include "fuzz_check.hpp"
 #include "rig/bus/frame_codec.hpp"
 #include "rigfw/cobs.hpp"
 #include "rigfw/frame.hpp"
@@ -20,10 +20,6 @@ namespace {
 
 using rigfw::FrameDecoder;
 using rigfw::FrameStatus;
-
-void check(bool ok) {
-  if (!ok) std::abort();
-}
 
 bool same_header(const rigfw::FrameHeader& a, const rigfw::FrameHeader& b) {
   return a.version == b.version && a.flags == b.flags && a.session == b.session && a.seq == b.seq && a.dst == b.dst &&
@@ -60,13 +56,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
     // a buffer at a time: up to and including the next 0x00
     FrameStatus buffered = FrameDecoder::pending;
     const std::size_t took = by_buffer.push(wire + at, size - at, buffered);
-    check(took >= 1 && took <= size - at);
+    FUZZ_CHECK(took >= 1 && took <= size - at);
     FrameStatus s = FrameDecoder::pending;
     for (std::size_t k = 0; k < took; ++k) s = by_byte.push(wire[at + k]);
-    check(s == buffered);
+    FUZZ_CHECK(s == buffered);
     at += took;
     if (wire[at - 1] != rigfw::frame_delimiter) {
-      check(at == size && s == FrameDecoder::pending);
+      FUZZ_CHECK(at == size && s == FrameDecoder::pending);
       break;
     }
     // the block just ended by the 0x00
@@ -74,27 +70,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
     const std::size_t block_bytes = at - 1 - block_start;
     block_start = at;
     if (block_bytes == 0) {
-      check(s == FrameDecoder::pending);
+      FUZZ_CHECK(s == FrameDecoder::pending);
       continue;
     }
     ++blocks;
     bool unsure = false;
     const FrameStatus want = expected_status(block, block_bytes, unsure);
-    if (unsure) check(s == FrameStatus::bad_stuffing || s == FrameStatus::too_long);
-    else check(s == want);
+    if (unsure) FUZZ_CHECK(s == FrameStatus::bad_stuffing || s == FrameStatus::too_long);
+    else FUZZ_CHECK(s == want);
     if (s != FrameStatus::ok) continue;
     // a good frame: the same header both ways, and it re-encodes to the bytes it came from
-    check(same_header(by_byte.header(), by_buffer.header()));
-    check(std::memcmp(by_byte.payload(), by_buffer.payload(), by_byte.header().len) == 0);
+    FUZZ_CHECK(same_header(by_byte.header(), by_buffer.header()));
+    FUZZ_CHECK(std::memcmp(by_byte.payload(), by_buffer.payload(), by_byte.header().len) == 0);
     std::uint8_t again[rigfw::max_wire_bytes];
     const std::size_t w = rigfw::encode_frame(by_byte.header(), by_byte.payload(), again);
-    check(w == block_bytes + 1 && std::memcmp(again, block, w) == 0);
+    FUZZ_CHECK(w == block_bytes + 1 && std::memcmp(again, block, w) == 0);
     frames.push_back({by_byte.header(), std::vector<std::uint8_t>(by_byte.payload(), by_byte.payload() + by_byte.header().len)});
   }
   const rigfw::FrameCounters& c = by_byte.counters();
-  check(c.frames == frames.size());
-  check(c.frames + c.bad_stuffing + c.bad_size + c.bad_crc + c.bad_header == blocks);
-  check(std::memcmp(&c, &by_buffer.counters(), sizeof c) == 0);
+  FUZZ_CHECK(c.frames == frames.size());
+  FUZZ_CHECK(c.frames + c.bad_stuffing + c.bad_size + c.bad_crc + c.bad_header == blocks);
+  FUZZ_CHECK(std::memcmp(&c, &by_buffer.counters(), sizeof c) == 0);
 
   // lib's decoder, in pieces: the same frames, in order
   rig::bus::StreamDecoder lib;
@@ -103,15 +99,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
     const auto got = lib.feed(std::span<const std::uint8_t>(wire + p, std::min(piece, size - p)));
     from_lib.insert(from_lib.end(), got.begin(), got.end());
   }
-  check(from_lib.size() == frames.size());
+  FUZZ_CHECK(from_lib.size() == frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i)
-    check(same_header(from_lib[i].header, frames[i].header) && from_lib[i].payload == frames[i].payload);
+    FUZZ_CHECK(same_header(from_lib[i].header, frames[i].header) && from_lib[i].payload == frames[i].payload);
   // and lib's encoder writes each frame as the firmware does
   for (const auto& f : frames) {
     std::uint8_t fw[rigfw::max_wire_bytes];
     const std::size_t w = rigfw::encode_frame(f.header, f.payload.data(), fw);
     const std::vector<std::uint8_t> bytes = rig::bus::encode(f);
-    check(bytes.size() == w && std::memcmp(bytes.data(), fw, w) == 0);
+    FUZZ_CHECK(bytes.size() == w && std::memcmp(bytes.data(), fw, w) == 0);
   }
   return 0;
 }

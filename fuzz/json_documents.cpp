@@ -10,13 +10,13 @@
 // Invariants: a refusal is a rig::Error (a documented exit status, a message) and nothing else;
 // a parsed document writes out and parses back to the same JSON value.
 #include <cstdint>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <unistd.h>
 
+#include "fuzz_check.hpp"
 #include "rig/control/commands.hpp"
 #include "rig/control/design.hpp"
 #include "rig/control/plant.hpp"
@@ -32,10 +32,6 @@
 
 namespace {
 
-void check(bool ok) {
-  if (!ok) std::abort();
-}
-
 // a refusal must be one of rig's errors, with a documented status and a message
 template <class F>
 void reader(F&& read) {
@@ -43,7 +39,7 @@ void reader(F&& read) {
     read();
   } catch (const rig::Error& e) {
     const int code = static_cast<int>(e.code());
-    check((code == 1 || code == 2 || code == 65 || code == 66 || code == 74) && !e.message().empty());
+    FUZZ_CHECK((code == 1 || code == 2 || code == 65 || code == 66 || code == 74) && !e.message().empty());
   }
 }
 
@@ -58,7 +54,7 @@ const std::string& as_file(const std::string& text) {
   std::ofstream out(scratch_path(), std::ios::binary | std::ios::trunc);
   out << text;
   out.close();
-  check(static_cast<bool>(out));
+  FUZZ_CHECK(static_cast<bool>(out));
   return scratch_path();
 }
 
@@ -68,7 +64,7 @@ void run_job(Job job, const Options& options, const std::string& text) {
   std::istringstream in(text);
   std::ostringstream out, err;
   const rig::io::Streams streams{in, out, err, rig::io::Provenance{"lqi-gains", {}}};
-  reader([&] { check(job(options, streams) == 0); });
+  reader([&] { FUZZ_CHECK(job(options, streams) == 0); });
 }
 
 // c2d's options: the document's own dt, else --dt 0.1
@@ -86,12 +82,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
   try {
     doc = rig::io::parse_json(text, "fuzz.json");
   } catch (const rig::Error& e) {
-    check(e.code() == rig::Exit::data && e.where().file == "fuzz.json");
+    FUZZ_CHECK(e.code() == rig::Exit::data && e.where().file == "fuzz.json");
     return 0;
   }
   // written out and parsed back: the same value
   const rig::io::Document again = rig::io::parse_json(doc.json.dump(), "fuzz.json");
-  check(again.json == doc.json);
+  FUZZ_CHECK(again.json == doc.json);
 
   const std::string schema =
       doc.json.is_object() && doc.json.contains("schema") && doc.json["schema"].is_string() ? doc.json["schema"].get<std::string>() : "";

@@ -6,22 +6,18 @@
 // only if the board's decoder does, with the same fields, a known board, the payload's size and
 // digest; a refusal is a data error (65) and nothing else.
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "fuzz_check.hpp"
 #include "rig/io/error.hpp"
 #include "rig/ota/image_file.hpp"
 #include "rigfw/ota_image.hpp"
 #include "rigfw/sha256.hpp"
 
 namespace {
-
-void check(bool ok) {
-  if (!ok) std::abort();
-}
 
 bool same_header(const rigfw::OtaHeader& a, const rigfw::OtaHeader& b) {
   return a.board == b.board && a.flags == b.flags && a.version == b.version && a.payload_bytes == b.payload_bytes &&
@@ -54,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
   if (status == OtaHeaderStatus::ok) {
     std::uint8_t again[ota_header_bytes];
     encode_ota_header(h, again);
-    check(std::memcmp(again, header, ota_header_bytes) == 0);
+    FUZZ_CHECK(std::memcmp(again, header, ota_header_bytes) == 0);
   }
 
   // the host's check: accepted only what the board accepts, and then everything it promises
@@ -66,17 +62,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
   }
   try {
     const rig::ota::ImageCheck c = rig::ota::check_image(image, "fuzz.img", key);
-    check(image.size() >= ota_header_bytes && status == OtaHeaderStatus::ok && same_header(c.header, h));
-    check(!rig::ota::board_name(h.board).empty());
-    check(h.payload_bytes == image.size() - ota_header_bytes);
+    FUZZ_CHECK(image.size() >= ota_header_bytes && status == OtaHeaderStatus::ok && same_header(c.header, h));
+    FUZZ_CHECK(!rig::ota::board_name(h.board).empty());
+    FUZZ_CHECK(h.payload_bytes == image.size() - ota_header_bytes);
     Sha256 sha;
     std::uint8_t digest[sha256_digest_bytes];
     sha.update(image.data() + ota_header_bytes, image.size() - ota_header_bytes);
     sha.finish(digest);
-    check(std::memcmp(digest, h.sha256, sizeof digest) == 0);
-    check(c.signature_checked == key.has_value());
+    FUZZ_CHECK(std::memcmp(digest, h.sha256, sizeof digest) == 0);
+    FUZZ_CHECK(c.signature_checked == key.has_value());
   } catch (const rig::Error& e) {
-    check(e.code() == rig::Exit::data);
+    FUZZ_CHECK(e.code() == rig::Exit::data);
   }
   return 0;
 }

@@ -10,11 +10,11 @@
 // with the power on runs a whole image that checks (confirmed or on trial), never none.
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <vector>
 
+#include "fuzz_check.hpp"
 #include "joint/settings.hpp"
 #include "rig/ota/image_file.hpp"
 #include "rigfw/boot_loader.hpp"
@@ -25,10 +25,6 @@
 namespace {
 
 using rigfw::OtaStageStatus;
-
-void check(bool ok) {
-  if (!ok) std::abort();
-}
 
 constexpr rigfw::OtaLayout layout = rigfw::joint_ota_layout;
 
@@ -61,7 +57,7 @@ const righost::EmulatedSamd21Flash& factory_flash() {
     s.leg = 2;
     s.joint = 1;
     s.link_zero_counts = 4021;
-    check(joint::store_settings(f, layout.parameters, s) == righal::FlashResult::ok);
+    FUZZ_CHECK(joint::store_settings(f, layout.parameters, s) == righal::FlashResult::ok);
     f.erases = f.writes = f.pages_written = f.stalled_us = 0;
     return f;
   }();
@@ -69,8 +65,8 @@ const righost::EmulatedSamd21Flash& factory_flash() {
 }
 
 void check_reply(const rigfw::OtaTransferReply& r, std::uint32_t announced) {
-  check(static_cast<std::uint8_t>(r.status) <= static_cast<std::uint8_t>(OtaStageStatus::not_on_trial));
-  check(r.next_offset <= announced);
+  FUZZ_CHECK(static_cast<std::uint8_t>(r.status) <= static_cast<std::uint8_t>(OtaStageStatus::not_on_trial));
+  FUZZ_CHECK(r.next_offset <= announced);
 }
 
 } // namespace
@@ -108,7 +104,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
       case 3: check_reply(board->finish(flash, rigfw::OtaBoard::joint, verifier, (in.byte() & 1) != 0), announced); break;
       case 4: {
         const auto s = board->stager().confirm(flash);
-        check(s == OtaStageStatus::ok || s == OtaStageStatus::not_on_trial || s == OtaStageStatus::flash_error);
+        FUZZ_CHECK(s == OtaStageStatus::ok || s == OtaStageStatus::not_on_trial || s == OtaStageStatus::flash_error);
         break;
       }
       case 5: {
@@ -121,9 +117,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
         const bool power_was_on = flash.powered;
         const rigfw::BootResult r = rigfw::boot(flash, layout, rigfw::OtaBoard::joint, verifier);
         if (power_was_on && flash.powered)
-          check(r.outcome == rigfw::BootOutcome::run_confirmed || r.outcome == rigfw::BootOutcome::run_trial);
+          FUZZ_CHECK(r.outcome == rigfw::BootOutcome::run_confirmed || r.outcome == rigfw::BootOutcome::run_trial);
         else
-          check(r.outcome != rigfw::BootOutcome::no_image);
+          FUZZ_CHECK(r.outcome != rigfw::BootOutcome::no_image);
         flash.power_on();
         board.emplace(layout);
         announced = 0;
@@ -154,13 +150,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t n) {
         break;
       }
     }
-    check(flash.refused_writes == 0);
-    check(parameters_unchanged());
+    FUZZ_CHECK(flash.refused_writes == 0);
+    FUZZ_CHECK(parameters_unchanged());
   }
   // and a final reset with the power on runs a whole image
   flash.power_on();
   const rigfw::BootResult r = rigfw::boot(flash, layout, rigfw::OtaBoard::joint, verifier);
-  check(r.outcome == rigfw::BootOutcome::run_confirmed || r.outcome == rigfw::BootOutcome::run_trial);
-  check(flash.refused_writes == 0 && parameters_unchanged());
+  FUZZ_CHECK(r.outcome == rigfw::BootOutcome::run_confirmed || r.outcome == rigfw::BootOutcome::run_trial);
+  FUZZ_CHECK(flash.refused_writes == 0 && parameters_unchanged());
   return 0;
 }
