@@ -156,11 +156,13 @@ void CsvWriter::header(std::initializer_list<std::string_view> names) {
   header(std::span<const std::string>(copy));
 }
 
-// a column name, in double quotes when it holds a comma, a quote or surrounding blanks
+// a column name, in double quotes when it holds a comma, a quote or surrounding blanks, or when
+// it begins with a UTF-8 byte-order mark (which the reader drops from the start of a file)
 void CsvWriter::append_name(std::string_view name) {
   auto out = std::back_inserter(buf_->text);
   const bool plain = name.find_first_of(",\"\r\n") == std::string_view::npos && !name.empty() &&
-                     name.front() != ' ' && name.back() != ' ' && name.front() != '#';
+                     name.front() != ' ' && name.back() != ' ' && name.front() != '#' &&
+                     !name.starts_with("\xEF\xBB\xBF");
   if (plain) {
     fmt::format_to(out, "{}", name);
     return;

@@ -57,6 +57,21 @@ TEST_CASE("writer then reader: every double survives the round trip") {
   CHECK_FALSE(r.next());
 }
 
+TEST_CASE("writer then reader: a first name that begins with a byte-order mark survives") {
+  // found by fuzz/csv_reader.cpp (its corpus keeps the input): written plain, the mark was taken
+  // for the file's own and dropped, and the table read back had no header
+  const std::vector<std::string> names = {"\xEF\xBB\xBF", "y"};
+  std::ostringstream out;
+  rig::io::CsvWriter w(out);
+  w.header(names);
+  w.row({1.0, 2.0});
+  w.finish();
+  std::istringstream in(out.str());
+  const rig::io::Table t = rig::io::read_table(in, "t.csv");
+  CHECK(t.columns == names);
+  CHECK(t.rows() == 1);
+}
+
 TEST_CASE("writer: a run that throws before finish leaves nothing") {
   std::ostringstream out;
   {
