@@ -156,12 +156,16 @@ void CsvWriter::header(std::initializer_list<std::string_view> names) {
   header(std::span<const std::string>(copy));
 }
 
-// a column name, in double quotes when it holds a comma, a quote or surrounding blanks, or when
-// it begins with a UTF-8 byte-order mark (which the reader drops from the start of a file)
+// the blanks the reader trims around a plain name
+static bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+// a column name, in double quotes when it holds a comma, a quote or surrounding blanks (spaces or
+// tabs), or when it begins with a UTF-8 byte-order mark (which the reader drops from the start of
+// a file)
 void CsvWriter::append_name(std::string_view name) {
   auto out = std::back_inserter(buf_->text);
   const bool plain = name.find_first_of(",\"\r\n") == std::string_view::npos && !name.empty() &&
-                     name.front() != ' ' && name.back() != ' ' && name.front() != '#' &&
+                     !is_blank(name.front()) && !is_blank(name.back()) && name.front() != '#' &&
                      !name.starts_with("\xEF\xBB\xBF");
   if (plain) {
     fmt::format_to(out, "{}", name);

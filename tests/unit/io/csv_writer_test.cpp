@@ -57,14 +57,15 @@ TEST_CASE("writer then reader: every double survives the round trip") {
   CHECK_FALSE(r.next());
 }
 
-TEST_CASE("writer then reader: a first name that begins with a byte-order mark survives") {
+TEST_CASE("writer then reader: a first name that begins with a byte-order mark survives, and tabs around names") {
   // found by fuzz/csv_reader.cpp (its corpus keeps the input): written plain, the mark was taken
   // for the file's own and dropped, and the table read back had no header
-  const std::vector<std::string> names = {"\xEF\xBB\xBF", "y"};
+  // and (found the same way) names with tabs around them, which the reader trims from a plain name
+  const std::vector<std::string> names = {"\xEF\xBB\xBF", "y", "q\t\t", "\tz"};
   std::ostringstream out;
   rig::io::CsvWriter w(out);
   w.header(names);
-  w.row({1.0, 2.0});
+  w.row({1.0, 2.0, 3.0, 4.0});
   w.finish();
   std::istringstream in(out.str());
   const rig::io::Table t = rig::io::read_table(in, "t.csv");
