@@ -29,7 +29,8 @@ TEST_CASE("filtfilt equals Octave signal's filtfilt to 1e-12") {
   REQUIRE(t.rows() == 200);
   const std::vector<double>& x = t.data[*t.find("x")];
   const std::pair<const char*, double> cases[] = {{"y_1hz", 1.0}, {"y_0p2hz", 0.2}, {"y_3hz", 3.0}};
-  for (const auto& [column, fc] : cases) {
+  for (const auto& [name, fc] : cases) {
+    const char* column = name; // a plain variable: INFO's lambda cannot capture a structured binding (C++20)
     const std::vector<double> y = filtfilt(butter_lowpass(2, fc, 10), x);
     const std::vector<double>& want = t.data[*t.find(column)];
     REQUIRE(y.size() == want.size());
