@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   lqi-gains design joint2-lqi                        the lower spring joint's (its own motor)
   lqi-gains care problem.json                        a bare CARE (rig.riccati/1: A, B, Q, R, N)
   lqi-gains c2d --dt 0.01 model.json                 ZOH of a rig.lti/1 model (A, B)
-designs in share/rig: airsat-lqi, joint1-lqi, joint2-lqi, joint-lqi (joint1-lqi's former name)
+designs in share/rig: airsat-lqi, airsat-lqi-hold, joint1-lqi, joint2-lqi, joint-lqi (joint1-lqi's former name)
 exit status: 0 ok, 1 no stabilizing solution, 2 usage, 65 bad input, 66 missing file, 74 I/O error)");
     app.require_subcommand(0, 1);
     rig::control::DesignOptions design;
