@@ -25,13 +25,18 @@ class Sha256 {
   //! Adds `n` bytes of the message.
   void update(const uint8_t* data, size_t n) {
     length_bytes_ += n;
-    for (size_t i = 0; i < n; ++i) {
-      block_[used_++] = data[i];
+    // the block begun by an earlier call, then whole blocks straight from the message (no copy),
+    // then the rest into the block
+    while (used_ > 0 && n > 0) {
+      block_[used_++] = *data++;
+      --n;
       if (used_ == 64) {
-        compress();
+        compress(block_);
         used_ = 0;
       }
     }
+    for (; n >= 64; data += 64, n -= 64) compress(data);
+    while (n-- > 0) block_[used_++] = *data++;
   }
 
   //! Pads the message (section 5.1.1: a 1 bit, zeros, the length in bits as 64 bits big-endian)
@@ -41,12 +46,12 @@ class Sha256 {
     block_[used_++] = 0x80u;
     if (used_ > 56) {
       while (used_ < 64) block_[used_++] = 0;
-      compress();
+      compress(block_);
       used_ = 0;
     }
     while (used_ < 56) block_[used_++] = 0;
     for (int k = 0; k < 8; ++k) block_[56 + k] = static_cast<uint8_t>(length_bits >> (56 - 8 * k));
-    compress();
+    compress(block_);
     used_ = 0;
     for (int k = 0; k < 8; ++k)
       for (int b = 0; b < 4; ++b) digest[4 * k + b] = static_cast<uint8_t>(h_[k] >> (24 - 8 * b));
@@ -56,7 +61,7 @@ class Sha256 {
   static constexpr uint32_t rotr(uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
 
   // one block through the compression function (section 6.2.2, steps 1-4)
-  void compress() {
+  void compress(const uint8_t* block) {
     // the constants K of section 4.2.2
     static constexpr uint32_t K[64] = {
         0x428a2f98u, 0x71374491u, 0xb5c0fbcfu, 0xe9b5dba5u, 0x3956c25bu, 0x59f111f1u, 0x923f82a4u, 0xab1c5ed5u,
@@ -70,8 +75,8 @@ class Sha256 {
     // the message schedule W, kept as a 16-word ring (step 1)
     uint32_t w[16];
     for (int t = 0; t < 16; ++t)
-      w[t] = (uint32_t(block_[4 * t]) << 24) | (uint32_t(block_[4 * t + 1]) << 16) | (uint32_t(block_[4 * t + 2]) << 8) |
-             uint32_t(block_[4 * t + 3]);
+      w[t] = (uint32_t(block[4 * t]) << 24) | (uint32_t(block[4 * t + 1]) << 16) | (uint32_t(block[4 * t + 2]) << 8) |
+             uint32_t(block[4 * t + 3]);
     uint32_t a = h_[0], b = h_[1], c = h_[2], d = h_[3], e = h_[4], f = h_[5], g = h_[6], h = h_[7];
     for (int t = 0; t < 64; ++t) {
       if (t >= 16) {

@@ -15,7 +15,8 @@ namespace rig::io {
 namespace {
 
 // a refill takes what the stream has buffered (a few KiB per read), so a larger chunk would
-// only be zeroed and paged in for nothing (1 MiB was 256 page faults per program start)
+// only be paged in for nothing (1 MiB was 256 page faults per program start); it is not zeroed,
+// as a reader made per input (a fuzz target's) would spend its time clearing it
 constexpr std::size_t chunk_bytes = 64u << 10;
 
 // trim blanks and a trailing carriage return around a field
@@ -43,7 +44,7 @@ std::string list_columns(const std::vector<std::string>& columns) {
 CsvReader::CsvReader(std::istream& in, std::string name) : CsvReader(in, std::move(name), Options{}) {}
 
 CsvReader::CsvReader(std::istream& in, std::string name, Options options)
-    : in_(in), name_(std::move(name)), options_(options), buffer_(chunk_bytes) {
+    : in_(in), name_(std::move(name)), options_(options), buffer_(new char[chunk_bytes]) {
   // comments and blank lines up to the header
   std::string_view line;
   if (read_content_line(line)) {
@@ -63,7 +64,7 @@ bool CsvReader::read_line(std::string_view& line) {
     carry_in_use_ = false;
   }
   for (;;) {
-    const char* base = buffer_.data();
+    const char* base = buffer_.get();
     const void* nl = std::memchr(base + begin_, '\n', end_ - begin_);
     if (nl != nullptr) {
       const auto pos = static_cast<std::size_t>(static_cast<const char*>(nl) - base);
@@ -99,7 +100,7 @@ bool CsvReader::read_line(std::string_view& line) {
       }
       avail = std::max<std::streamsize>(sb->in_avail(), 1);
     }
-    end_ = static_cast<std::size_t>(sb->sgetn(buffer_.data(), std::min<std::streamsize>(avail, static_cast<std::streamsize>(buffer_.size()))));
+    end_ = static_cast<std::size_t>(sb->sgetn(buffer_.get(), std::min<std::streamsize>(avail, static_cast<std::streamsize>(chunk_bytes))));
   }
 }
 

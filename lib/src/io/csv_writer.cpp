@@ -110,8 +110,9 @@ CsvWriter::CsvWriter(std::ostream& out) : CsvWriter(out, Options{}) {}
 
 CsvWriter::CsvWriter(std::ostream& out, Options options)
     : out_(out), options_(options), buf_(std::make_unique<Buffer>()) {
-  // room for what is held, so the buffer is not copied as it grows (pages are touched as used)
-  buf_->text.reserve(std::min(std::max(options.hold_bytes, stream_chunk_bytes), std::size_t{64u << 20}) + (64u << 10));
+  // room for what is held, so the buffer is not copied as it grows (pages are touched as used);
+  // a small hold reserves only that, and grows once to a stream chunk if the table outgrows it
+  buf_->text.reserve(std::min(options.hold_bytes, std::size_t{64u << 20}) + (64u << 10));
 }
 
 CsvWriter::~CsvWriter() {

@@ -65,7 +65,7 @@ class CsvReader {
   std::istream& in_;
   std::string name_;
   Options options_;
-  std::vector<char> buffer_;
+  std::unique_ptr<char[]> buffer_; // chunk_bytes, left uninitialised: only what a refill read is used
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
   std::string carry_;
