@@ -2,7 +2,13 @@
 // leg states from volatile memory and writing its references there, so the linker must resolve
 // everything the portable code needs without a heap, exceptions or RTTI. A link check, not a board
 // port: the Teensy 4.1's four leg buses would carry the same messages (rigfw/leg_messages.hpp).
+// The link's two ends are in the image too: the answering end on the host's link (bytes from
+// volatile memory through a frame decoder; a ping echoed, the emergency stop and reset applied to
+// the app) and the asking end of leg 0's bus, whose joint 1 it greets and pings.
 #include "mainboard/mainboard_app.hpp"
+#include "rigfw/frame_decoder.hpp"
+#include "rigfw/link_endpoint.hpp"
+#include "rigfw/link_requester.hpp"
 
 namespace {
 
@@ -22,6 +28,38 @@ using Tick = void (mainboard::App<float>::*)(const rigfw::LegState<float> (&)[4]
                                              rigfw::LegReference<float> (&)[4]);
 Tick volatile g_tick = &mainboard::App<float>::tick;
 
+volatile int g_host_rx = -1;
+volatile uint8_t g_host_tx;
+volatile int g_leg_rx = -1;
+volatile uint8_t g_leg_tx;
+
+void transmit(volatile uint8_t& port, const uint8_t* bytes, size_t n) {
+  for (size_t k = 0; k < n; ++k) port = bytes[k];
+}
+
+// the host's requests, as the main board answers them
+struct HostLink final : rigfw::LinkHandler {
+  explicit HostLink(mainboard::App<float>& a) : app(a) {}
+  mainboard::App<float>& app;
+  rigfw::LinkAnswer handle(rigfw::MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) override {
+    rigfw::LinkAnswer a;
+    switch (id) {
+      case rigfw::MessageId::ping:
+        for (uint8_t k = 0; k < len; ++k) reply[k] = payload[k];
+        a.reply_id = rigfw::MessageId::pong;
+        a.reply_len = len;
+        break;
+      case rigfw::MessageId::emergency_stop: app.stop(); break;
+      case rigfw::MessageId::reset:
+        if (!repeat) app.reset();
+        break;
+      case rigfw::MessageId::keep_alive: break;
+      default: a.fault = rigfw::Fault::not_supported;
+    }
+    return a;
+  }
+};
+
 } // namespace
 
 int main() {
@@ -32,7 +70,21 @@ int main() {
   if (g_path == 1) (void)app.start_line({0.0f, 0.0f}, {4.0f, 1.0f});
   else if (g_path == 2) (void)app.start_arc({0.0f, 0.0f}, {0.75f, -0.2077f}, {2.0f, 0.5f});
   else app.start_twist({0.3f, 0.0f, 0.1f});
+  static HostLink host_handler(app);
+  static rigfw::LinkEndpoint host_link(rigfw::main_board_address, 1);
+  static rigfw::FrameDecoder host_rx, leg_rx;
+  static rigfw::LinkRequester leg0(rigfw::main_board_address, rigfw::leg_board_address(0, 1), 1);
+  static uint8_t wire[rigfw::max_wire_bytes];
+  static uint8_t stamp[4];
+  transmit(g_leg_tx, wire, leg0.hello(wire));
   for (;;) {
+    for (int c = g_host_rx; c >= 0; c = g_host_rx)
+      if (host_rx.push(static_cast<uint8_t>(c)) == rigfw::FrameStatus::ok)
+        transmit(g_host_tx, wire, host_link.receive(host_rx.header(), host_rx.payload(), host_handler, wire).reply_bytes);
+    for (int c = g_leg_rx; c >= 0; c = g_leg_rx)
+      if (leg_rx.push(static_cast<uint8_t>(c)) == rigfw::FrameStatus::ok &&
+          leg0.receive(leg_rx.header(), leg_rx.payload()).result == rigfw::LinkResult::greeted)
+        transmit(g_leg_tx, wire, leg0.request(rigfw::MessageId::ping, stamp, 4, true, wire));
     for (int l = 0; l < 4; ++l) {
       legs[l].hip.hip_rad = g_hip_rad[l];
       legs[l].hip.wheel_rad_s = g_wheel_rad_s[l];

@@ -33,7 +33,7 @@ struct FrameHeader {
   uint8_t version = wire_version;
   uint8_t flags = 0;
   uint16_t session = 0; //!< the sender's session, fresh at each start (sent in its HELLO)
-  uint16_t seq = 0;     //!< the sender's frame count in its session, wrapping
+  uint16_t seq = 0;     //!< the sender's frame count in its session, wrapping; an answer's: the request's
   uint8_t dst = 0;      //!< address of the receiver
   uint8_t src = 0;      //!< address of the sender
   uint8_t msg_id = 0;   //!< rigfw/message_ids.hpp

@@ -4,6 +4,7 @@ target_sources(rig PRIVATE
 target_sources(rig PRIVATE
   src/bus/airsat_text.cpp
   src/bus/bus_send.cpp
+  src/bus/link_client.cpp
   src/bus/port_name.cpp
   src/bus/served_port.cpp
   src/bus/text_script.cpp

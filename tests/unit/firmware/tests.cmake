@@ -28,6 +28,7 @@ target_sources(unit_firmware PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/frame_errors_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/message_ids_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/seq_window_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/link_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bus_golden_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/airsat_text_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/param_store_test.cpp)

@@ -1,0 +1,184 @@
+#pragma once
+// The answering end of a link (doc/design.md, Sessions and retries): a joint or hip board on its
+// leg bus, the main board on the host's link. A good frame in (from rigfw/frame_decoder.hpp), at
+// most one frame out. It keeps the session of the one peer that greeted it last and that peer's
+// seq window (rigfw/seq_window.hpp), checks every request against the schema's table
+// (rigfw/message_ids.hpp), hands what it admits to the board's handler once, and answers:
+//   HELLO            with its own HELLO (or NACK wrong_schema): the session opens
+//   a query          with the handler's data reply (pong, param_value, identity, ...)
+//   an action        with ACK when the frame asks for one (flag_ack_wanted), else nothing
+//   a refusal        with NACK and its fault: an unknown id, a bad length, no session, a stale
+//                    session or seq, or the handler's own fault
+//   a repeat         (a seq already executed) as the first time, without executing it again
+// A broadcast (the bus or node nibble 15) is executed and never answered, as the boards of a bus
+// would answer at once. The emergency stop is executed whatever its session and seq: stopping is
+// always safe and never harmful twice. Frames for another address are not this end's business
+// (the main board routes them; rigfw/bus_address.hpp).
+#include <stddef.h>
+#include <stdint.h>
+
+#include "rigfw/bus_address.hpp"
+#include "rigfw/frame.hpp"
+#include "rigfw/link_messages.hpp"
+#include "rigfw/message_ids.hpp"
+#include "rigfw/seq_window.hpp"
+
+namespace rigfw {
+
+//! What a board's handler made of a request.
+struct LinkAnswer {
+  Fault fault = Fault::none;           //!< none: done (ACK or the data reply); else the NACK's fault
+  uint8_t detail = 0;                  //!< the NACK's detail (the fault table says what it holds)
+  MessageId reply_id = MessageId::ack; //!< a data reply instead of the ACK (pong, param_value, ...)
+  uint8_t reply_len = 0;               //!< its payload bytes, written by the handler
+};
+
+//! The board's side: executes what the endpoint admits.
+class LinkHandler {
+ public:
+  //! Request `id` with its payload (`len` within the table's bounds). A data reply goes into
+  //! `reply` (room for max_payload_bytes). `repeat`: the peer's retry of a request executed
+  //! before, to be answered as then without acting again (a query may simply be answered anew).
+  virtual LinkAnswer handle(MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) = 0;
+
+ protected:
+  ~LinkHandler() = default;
+};
+
+//! What receive() did, for the board's counters and watchdogs.
+enum class LinkEvent : uint8_t {
+  ignored = 0,  //!< not for this address
+  greeted = 1,  //!< a HELLO of this schema: the session (re)opened
+  executed = 2, //!< a new request, handed to the handler
+  repeated = 3, //!< a retry of an executed request, answered again
+  refused = 4,  //!< answered with NACK, not executed
+};
+
+struct LinkReceipt {
+  LinkEvent event = LinkEvent::ignored;
+  size_t reply_bytes = 0; //!< wire bytes written to `out` (0: send nothing)
+};
+
+class LinkEndpoint {
+ public:
+  //! The end at address `self`, starting with `session` (fresh at each start: never 0, and not
+  //! the session of the start before, which the board keeps or draws at random).
+  LinkEndpoint(uint8_t self, uint16_t session) : self_(self), session_(session == 0 ? 1 : session) {}
+
+  //! The board's own HELLO to `peer`, sent at start so a peer with a session learns of the restart.
+  size_t hello(uint8_t peer, uint8_t* out) {
+    Hello h;
+    h.session = session_;
+    h.peer_session = window_.is_open() ? window_.session() : 0;
+    h.next_seq = seq_;
+    uint8_t p[hello_bytes];
+    put_hello(h, p);
+    return send(peer, MessageId::hello, p, hello_bytes, seq_++, out);
+  }
+
+  //! A good frame from the decoder; writes the answer, if any, as wire bytes to `out` (room for
+  //! max_wire_bytes).
+  LinkReceipt receive(const FrameHeader& h, const uint8_t* payload, LinkHandler& handler, uint8_t* out) {
+    LinkReceipt r;
+    if (!addressed_to(h.dst, self_)) return r;
+    const bool broadcast = h.dst != self_;
+    const auto id = static_cast<MessageId>(h.msg_id);
+
+    // the schema's own check first: nothing unknown or of the wrong size goes further
+    const Fault form = check_message(h.msg_id, h.len);
+    if (form != Fault::none) return refuse(h, form, 0, broadcast, out);
+
+    if (id == MessageId::hello) {
+      Hello theirs;
+      get_hello(payload, h.len, theirs);
+      if (!same_schema(theirs)) return refuse(h, Fault::wrong_schema, 0, broadcast, out);
+      window_.open(h.session, theirs.next_seq);
+      peer_ = h.src;
+      r.event = LinkEvent::greeted;
+      if (!broadcast) r.reply_bytes = hello(h.src, out);
+      return r;
+    }
+
+    Fault why = Fault::none;
+    Admission a = h.src == peer_ || !window_.is_open() ? window_.admit(h.session, h.seq, why) : refused(why, Fault::no_session);
+    // a stop is executed whatever its admission; after a refusal it is still answered as refused
+    if (id == MessageId::emergency_stop && a == Admission::refuse) {
+      uint8_t unused[max_payload_bytes];
+      (void)handler.handle(id, payload, h.len, false, unused);
+    }
+    if (a == Admission::refuse) return refuse(h, why, 0, broadcast, out);
+
+    // a repeat of a refused request (or of one from before the HELLO) is refused again with the
+    // fault it had, without the handler
+    if (a == Admission::repeat && window_.reply(h.seq) != Fault::none) {
+      r.event = LinkEvent::repeated;
+      if (!broadcast) r.reply_bytes = reply_to(h, MessageId::nack, window_.reply(h.seq), 0, out);
+      return r;
+    }
+    uint8_t reply[max_payload_bytes];
+    const LinkAnswer answer = handler.handle(id, payload, h.len, a == Admission::repeat, reply);
+    if (a == Admission::execute) window_.record(h.seq, answer.fault);
+    r.event = a == Admission::execute ? LinkEvent::executed : LinkEvent::repeated;
+    if (broadcast) return r;
+    if (answer.fault != Fault::none) {
+      r.reply_bytes = reply_to(h, MessageId::nack, answer.fault, answer.detail, out);
+    } else if (answer.reply_id != MessageId::ack) {
+      r.reply_bytes = send(h.src, answer.reply_id, reply, answer.reply_len, h.seq, out);
+    } else if ((h.flags & flag_ack_wanted) != 0) {
+      r.reply_bytes = reply_to(h, MessageId::ack, Fault::none, 0, out);
+    }
+    return r;
+  }
+
+  [[nodiscard]] uint16_t session() const { return session_; }
+  [[nodiscard]] uint8_t address() const { return self_; }
+  [[nodiscard]] bool has_session() const { return window_.is_open(); }
+  [[nodiscard]] uint8_t peer() const { return peer_; }
+
+ private:
+  static Admission refused(Fault& fault, Fault why) {
+    fault = why;
+    return Admission::refuse;
+  }
+
+  LinkReceipt refuse(const FrameHeader& h, Fault fault, uint8_t detail, bool broadcast, uint8_t* out) {
+    LinkReceipt r;
+    r.event = LinkEvent::refused;
+    if (!broadcast) r.reply_bytes = reply_to(h, MessageId::nack, fault, detail, out);
+    return r;
+  }
+
+  // ACK or NACK naming the frame answered
+  size_t reply_to(const FrameHeader& h, MessageId kind, Fault fault, uint8_t detail, uint8_t* out) {
+    Reply rep;
+    rep.session = h.session;
+    rep.seq = h.seq;
+    rep.msg_id = h.msg_id;
+    rep.fault = fault;
+    rep.detail = detail;
+    uint8_t p[reply_bytes];
+    put_reply(rep, p);
+    return send(h.src, kind, p, reply_bytes, h.seq, out);
+  }
+
+  // a frame of this end's session; an answer carries the seq of the request it answers, so the
+  // asking end matches a data reply as it matches an ACK
+  size_t send(uint8_t dst, MessageId id, const uint8_t* payload, uint8_t len, uint16_t seq, uint8_t* out) {
+    FrameHeader f;
+    f.session = session_;
+    f.seq = seq;
+    f.dst = dst;
+    f.src = self_;
+    f.msg_id = static_cast<uint8_t>(id);
+    f.len = len;
+    return encode_frame(f, payload, out);
+  }
+
+  uint8_t self_;
+  uint16_t session_;
+  uint16_t seq_ = 0;
+  uint8_t peer_ = 0;
+  SeqWindow window_;
+};
+
+} // namespace rigfw

@@ -1,0 +1,136 @@
+#include "rig/bus/link_client.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "rig/io/error.hpp"
+
+namespace rig::bus {
+
+using rigfw::LinkResult;
+
+LinkClient::LinkClient(Transport& link, std::uint8_t peer, LinkOptions options, std::uint16_t session)
+    : link_(link), options_(options), end_(rigfw::host_address, peer, session) {
+  if (options_.attempts < 1) options_.attempts = 1;
+}
+
+void LinkClient::write_frame(const std::uint8_t* wire, std::size_t n) {
+  link_.write(std::string_view(reinterpret_cast<const char*>(wire), n), options_.timeout);
+  ++counters_.attempts;
+}
+
+LinkResult LinkClient::await(LinkReply* reply, rigfw::Fault* fault, std::uint8_t* detail) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + options_.timeout;
+  char buffer[512];
+  for (;;) {
+    // what is left of the last read first, then what arrives before the deadline
+    std::size_t n = 0;
+    if (!pending_.empty()) {
+      n = std::min(pending_.size(), sizeof buffer);
+      std::copy(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n), buffer);
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+    } else {
+      const auto now = Clock::now();
+      if (now >= deadline) return LinkResult::none;
+      n = link_.read_some(buffer, std::chrono::duration_cast<Millis>(deadline - now) + Millis(1));
+      if (n == 0) return LinkResult::none;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      if (decoder_.push(static_cast<std::uint8_t>(buffer[k])) != rigfw::FrameStatus::ok) continue;
+      const rigfw::LinkResponse r = end_.receive(decoder_.header(), decoder_.payload());
+      if (r.result == LinkResult::none) {
+        ++counters_.ignored;
+        continue;
+      }
+      pending_.insert(pending_.begin(), buffer + k + 1, buffer + n);
+      if (reply != nullptr && r.result == LinkResult::done) {
+        reply->id = r.id;
+        reply->payload.assign(r.payload, r.payload + r.len);
+      }
+      if (fault != nullptr) *fault = r.fault;
+      if (detail != nullptr) *detail = r.detail;
+      return r.result;
+    }
+  }
+}
+
+void LinkClient::greet() {
+  std::uint8_t wire[rigfw::max_wire_bytes];
+  for (int attempt = 0; attempt < options_.attempts; ++attempt) {
+    write_frame(wire, end_.hello(wire));
+    rigfw::Fault fault = rigfw::Fault::none;
+    for (;;) {
+      const LinkResult r = await(nullptr, &fault, nullptr);
+      if (r == LinkResult::greeted) {
+        ++counters_.greetings;
+        return;
+      }
+      if (r == LinkResult::refused)
+        throw Error(Exit::failed, fmt::format("the board at {} refused the HELLO: {} (its firmware's bus schema is not this rig's)",
+                                              link_.name(), rigfw::fault_name(fault)));
+      if (r == LinkResult::none) break; // the timeout: HELLO again
+      // a board announcing its start: answered by the next HELLO
+    }
+  }
+  throw Error(Exit::failed, fmt::format("no answer to HELLO from the board at {} ({} attempts, {} ms each)", link_.name(),
+                                        options_.attempts, options_.timeout.count()));
+}
+
+LinkReply LinkClient::call(rigfw::MessageId id, std::span<const std::uint8_t> payload, const std::string& what) {
+  if (payload.size() > rigfw::max_payload_bytes) throw Error(Exit::data, fmt::format("{}: a payload of {} bytes (at most 240)", what, payload.size()));
+  if (!end_.greeted()) greet();
+  ++counters_.requests;
+  std::uint8_t wire[rigfw::max_wire_bytes];
+  const auto len = static_cast<std::uint8_t>(payload.size());
+  std::size_t n = end_.request(id, payload.data(), len, true, wire);
+  bool sent_again = false; // after a restart the board never saw it
+  for (int attempt = 0; attempt < options_.attempts;) {
+    if (attempt > 0) n = end_.retry(wire);
+    write_frame(wire, n);
+    ++attempt;
+    LinkReply reply;
+    rigfw::Fault fault = rigfw::Fault::none;
+    std::uint8_t detail = 0;
+    switch (await(&reply, &fault, &detail)) {
+      case LinkResult::done: return reply;
+      case LinkResult::refused:
+        throw Error(Exit::failed, fmt::format("{}: the board refused it: {} (detail {})", what, rigfw::fault_name(fault), detail));
+      case LinkResult::uncertain:
+        ++counters_.restarts;
+        throw Error(Exit::failed, fmt::format("{}: the board restarted before answering; the request was executed at most "
+                                              "once and is not sent again",
+                                              what));
+      case LinkResult::not_executed:
+        ++counters_.restarts;
+        if (sent_again) throw Error(Exit::failed, fmt::format("{}: the board restarted twice while the request waited", what));
+        greet();
+        n = end_.request(id, payload.data(), len, true, wire);
+        sent_again = true;
+        attempt = 0;
+        break;
+      case LinkResult::restarted:
+        ++counters_.restarts;
+        break;
+      default: break; // no answer in time: the next attempt
+    }
+  }
+  end_.give_up();
+  throw Error(Exit::failed, fmt::format("{}: no answer from the board at {} ({} attempts, {} ms each)", what, link_.name(),
+                                        options_.attempts, options_.timeout.count()));
+}
+
+void LinkClient::send(rigfw::MessageId id, std::span<const std::uint8_t> payload) {
+  if (!end_.greeted()) greet();
+  std::uint8_t wire[rigfw::max_wire_bytes];
+  write_frame(wire, end_.request(id, payload.data(), static_cast<std::uint8_t>(payload.size()), false, wire));
+}
+
+std::uint16_t fresh_session() {
+  const auto t = static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count());
+  const auto s = static_cast<std::uint16_t>(t ^ (t >> 16) ^ (t >> 32) ^ (t >> 48));
+  return s == 0 ? std::uint16_t{1} : s;
+}
+
+} // namespace rig::bus
