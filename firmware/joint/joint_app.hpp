@@ -4,6 +4,8 @@
 // each side. Every control period T it reads both angles, checks the spring and the end switches,
 // and while RUNNING applies the discrete LQI of joint_control.hpp, its voltage limited to the
 // driver's supply. A fault turns the motor off and is latched, with its code, until a reset.
+// A watchdog (Config::reference_timeout_us) puts a RUNNING joint into its safe hold when the main
+// board's references stop: the link held where it is, as on entering RUNNING, until one arrives.
 // The same code runs on the Nano 33 IoT and on the host.
 #include <stdint.h>
 
@@ -38,6 +40,9 @@ struct Config {
   //! |theta_m - theta_j| beyond which the spring would be damaged. The paper gives no figure; set it
   //! from the spring's travel.
   S spring_extension_max_rad = S(0.35);
+  //! RUNNING with no reference for longer than this: the safe hold (0: no watchdog). Set it to a
+  //! few of the main board's reference periods.
+  uint32_t reference_timeout_us = 0;
   rigfw::AbsoluteAngleConfig link_encoder;  //!< theta_j
   rigfw::AbsoluteAngleConfig motor_encoder; //!< theta_m ("Absolute Encoder In", on the motor side)
 };
@@ -70,6 +75,8 @@ struct Telemetry {
   S u_V = S(0);                //!< voltage commanded (0 with the motor off)
   S integral_rad_s = S(0);     //!< the LQI's integrator z, the integrated theta_ref - theta_j
   bool limited = false;        //!< u_V is at the supply
+  bool reference_timed_out = false; //!< in the safe hold since the references stopped
+  uint32_t reference_timeouts = 0;  //!< times the watchdog has fired
 };
 
 template <class S>
@@ -78,10 +85,11 @@ class App {
   explicit App(const Config<S>& config)
       : config_(config), law_(controller(config.gains, S(config.period_us) * S(1e-6), config.supply_V)) {}
 
-  //! The main board's reference. Entering RUNNING holds the link where it is until one arrives.
+  //! The main board's reference. Entering RUNNING, or the watchdog, holds the link where it is
+  //! until one arrives.
   void set_reference(S theta_rad, S omega_rad_s) {
-    tel_.theta_ref_rad = theta_rad;
-    tel_.omega_ref_rad_s = omega_rad_s;
+    hold_at(theta_rad, omega_rad_s);
+    reference_arrived_ = true;
   }
 
   //! Call from the main loop, at least once a period: serial commands are taken on every call, the
@@ -120,6 +128,7 @@ class App {
     }
     apply(io, rigfw::BoardEvent::none, now_ms);
     tel_.state = machine_.state;
+    if (machine_.state == rigfw::BoardState::running) watch_references(io);
     if (machine_.state == rigfw::BoardState::running) control(io);
     else motor_off(io);
   }
@@ -161,6 +170,29 @@ class App {
     io.motor.set(true, u[0] < S(0), duty > S(1) ? S(1) : duty);
   }
 
+  // the watchdog, once a period while RUNNING: it fires in the first period more than the timeout
+  // after the last reference (so within the timeout plus one period)
+  void watch_references(Io<S>& io) {
+    const uint32_t now_us = io.clock.now_us();
+    if (reference_arrived_) {
+      reference_arrived_ = false;
+      last_reference_us_ = now_us;
+      tel_.reference_timed_out = false;
+      return;
+    }
+    if (config_.reference_timeout_us == 0 || tel_.reference_timed_out) return;
+    if (now_us - last_reference_us_ <= config_.reference_timeout_us) return;
+    tel_.reference_timed_out = true;
+    ++tel_.reference_timeouts;
+    hold_at(tel_.theta_j_rad, S(0));
+    tel_.serial_dropped += static_cast<uint32_t>(rigfw::write_message(io.serial, "watchdog", "reference"));
+  }
+
+  void hold_at(S theta_rad, S omega_rad_s) {
+    tel_.theta_ref_rad = theta_rad;
+    tel_.omega_ref_rad_s = omega_rad_s;
+  }
+
   void motor_off(Io<S>& io) {
     io.motor.set(false, false, S(0));
     tel_.u_V = S(0);
@@ -176,7 +208,9 @@ class App {
     if (after == rigfw::BoardState::running) {
       rigfw::state_space_reset(law_state_);
       tel_.integral_rad_s = law_state_.x[0];
-      set_reference(tel_.theta_j_rad, S(0));
+      hold_at(tel_.theta_j_rad, S(0));
+      reference_arrived_ = true; // the watchdog counts from here
+      tel_.reference_timed_out = false;
     } else {
       motor_off(io);
     }
@@ -193,6 +227,8 @@ class App {
   rigfw::AbsoluteAngleState link_angle_;
   rigfw::AbsoluteAngleState motor_angle_;
   bool have_rate_ = false;
+  bool reference_arrived_ = false;
+  uint32_t last_reference_us_ = 0;
   rigfw::PeriodTimer timer_;
   Telemetry<S> tel_;
 };

@@ -177,6 +177,62 @@ TEST_CASE("entering RUNNING holds the link where it is") {
   CHECK(r.app.telemetry().theta_ref_rad == doctest::Approx(-0.2).epsilon(1e-3));
 }
 
+TEST_CASE("references that stop: the joint holds where it is within its timeout plus one period, and resumes") {
+  joint::Config<double> c = config();
+  c.reference_timeout_us = 100000; // 100 ms: 2.5 of the main board's 40 ms periods
+  Rig r(c);
+  r.start();
+  // references every 40 ms for half a second: the watchdog never fires
+  for (int k = 0; k < 12; ++k) {
+    r.app.set_reference(0.2, 0.0);
+    r.run_ms(40);
+  }
+  CHECK_FALSE(r.app.telemetry().reference_timed_out);
+  // a ramp whose references stop mid-way: the last arrives at t_last
+  for (int k = 1; k <= 5; ++k) {
+    r.app.set_reference(0.2 + 0.05 * k, 0.5);
+    r.run_ms(40);
+  }
+  const std::uint32_t t_last = r.clock.us - 40000;
+  const std::string before = r.serial.sent;
+  std::uint32_t fired_us = 0;
+  double theta_at_fire = 0;
+  for (int step = 0; step < 3000 && fired_us == 0; ++step) {
+    r.run_ms(1);
+    if (r.app.telemetry().reference_timed_out) fired_us = r.clock.us, theta_at_fire = r.app.telemetry().theta_j_rad;
+  }
+  REQUIRE(fired_us != 0);
+  // fired in the first 5 ms period past 100 ms after the last reference (the 1 ms run granularity aside)
+  CHECK(fired_us - t_last > c.reference_timeout_us);
+  CHECK(fired_us - t_last <= c.reference_timeout_us + c.period_us + 1000);
+  CHECK(r.serial.sent.substr(before.size()) == "watchdog reference\n");
+  CHECK(r.app.telemetry().reference_timeouts == 1);
+  // the hold: the reference is the link's angle when it fired, at rest, and the link stays there
+  CHECK(r.app.telemetry().theta_ref_rad == theta_at_fire);
+  CHECK(r.app.telemetry().omega_ref_rad_s == 0.0);
+  r.run_ms(1000);
+  CHECK(r.model.theta_j == doctest::Approx(theta_at_fire).epsilon(0.01));
+  CHECK(r.app.state() == rigfw::BoardState::running);
+  CHECK(r.app.telemetry().reference_timeouts == 1); // once per silence
+  // references again: tracked, the hold over
+  for (int k = 0; k < 40; ++k) {
+    r.app.set_reference(0.1, 0.0);
+    r.run_ms(40);
+    CHECK_FALSE(r.app.telemetry().reference_timed_out);
+  }
+  CHECK(r.model.theta_j == doctest::Approx(0.1).epsilon(0.02));
+  CHECK(r.app.telemetry().reference_timeouts == 1);
+}
+
+TEST_CASE("without a timeout the watchdog is off: the last reference stands") {
+  Rig r(config());
+  r.start();
+  r.app.set_reference(0.25, 0.0);
+  r.run_ms(2000);
+  CHECK_FALSE(r.app.telemetry().reference_timed_out);
+  CHECK(r.app.telemetry().theta_ref_rad == 0.25);
+}
+
 TEST_CASE("both encoders' zero next to their wrap: steps either way read through 16383 -> 0") {
   joint::Config<double> c = config();
   c.link_encoder.zero_counts = 16380;
