@@ -164,13 +164,7 @@ class LinkEndpoint {
   // a frame of this end's session; an answer carries the seq of the request it answers, so the
   // asking end matches a data reply as it matches an ACK
   size_t send(uint8_t dst, MessageId id, const uint8_t* payload, uint8_t len, uint16_t seq, uint8_t* out) {
-    FrameHeader f;
-    f.session = session_;
-    f.seq = seq;
-    f.dst = dst;
-    f.src = self_;
-    f.msg_id = static_cast<uint8_t>(id);
-    f.len = len;
+    const FrameHeader f{wire_version, 0, session_, seq, dst, self_, static_cast<uint8_t>(id), len};
     return encode_frame(f, payload, out);
   }
 

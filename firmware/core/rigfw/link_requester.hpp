@@ -144,14 +144,7 @@ class LinkRequester {
 
  private:
   FrameHeader header(MessageId id, uint8_t len, uint8_t flags) const {
-    FrameHeader f;
-    f.flags = flags;
-    f.session = session_;
-    f.dst = peer_;
-    f.src = self_;
-    f.msg_id = static_cast<uint8_t>(id);
-    f.len = len;
-    return f;
+    return FrameHeader{wire_version, flags, session_, 0, peer_, self_, static_cast<uint8_t>(id), len};
   }
 
   LinkResponse finished(LinkResponse r, LinkResult result) {
