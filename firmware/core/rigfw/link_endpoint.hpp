@@ -11,8 +11,8 @@
 //                    session or seq, or the handler's own fault
 //   a repeat         (a seq already executed) as the first time, without executing it again
 // A broadcast (the bus or node nibble 15) is executed and never answered, as the boards of a bus
-// would answer at once. The emergency stop is executed whatever its session and seq: stopping is
-// always safe and never harmful twice. Frames for another address are not this end's business
+// would answer at once. The emergency stop is executed whatever its session and seq, a repeat
+// too, and then answered as any request: stopping is always safe and never harmful twice. Frames for another address are not this end's business
 // (the main board routes them; rigfw/bus_address.hpp).
 #include <stddef.h>
 #include <stdint.h>
@@ -99,24 +99,25 @@ class LinkEndpoint {
       return r;
     }
 
+    // the stop first, whatever its session and seq (and as new, even when a repeat): stopping is
+    // always safe and never harmful twice; it is then answered as its admission says
+    uint8_t reply[max_payload_bytes];
+    const bool stop = id == MessageId::emergency_stop;
+    LinkAnswer stopped;
+    if (stop) stopped = handler.handle(id, payload, h.len, false, reply);
+
     Fault why = Fault::none;
     Admission a = h.src == peer_ || !window_.is_open() ? window_.admit(h.session, h.seq, why) : refused(why, Fault::no_session);
-    // a stop is executed whatever its admission; after a refusal it is still answered as refused
-    if (id == MessageId::emergency_stop && a == Admission::refuse) {
-      uint8_t unused[max_payload_bytes];
-      (void)handler.handle(id, payload, h.len, false, unused);
-    }
     if (a == Admission::refuse) return refuse(h, why, 0, broadcast, out);
 
     // a repeat of a refused request (or of one from before the HELLO) is refused again with the
-    // fault it had, without the handler
+    // fault it had (the window keeps no detail: 0), without the handler
     if (a == Admission::repeat && window_.reply(h.seq) != Fault::none) {
       r.event = LinkEvent::repeated;
       if (!broadcast) r.reply_bytes = reply_to(h, MessageId::nack, window_.reply(h.seq), 0, out);
       return r;
     }
-    uint8_t reply[max_payload_bytes];
-    const LinkAnswer answer = handler.handle(id, payload, h.len, a == Admission::repeat, reply);
+    const LinkAnswer answer = stop ? stopped : handler.handle(id, payload, h.len, a == Admission::repeat, reply);
     if (a == Admission::execute) window_.record(h.seq, answer.fault);
     r.event = a == Admission::execute ? LinkEvent::executed : LinkEvent::repeated;
     if (broadcast) return r;

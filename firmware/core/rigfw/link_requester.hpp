@@ -10,9 +10,10 @@
 //   uncertain     if an attempt went unanswered (the peer's HELLO came instead, or a retry was
 //                 needed): the old peer may have executed it, the new one never will. It is
 //                 reported, never resent (executed at most once).
-// One case it cannot tell: a frame the link duplicated, one copy executed by the old peer and the
-// other refused by the new one, is reported not_executed. A restart takes far longer than a
-// frame, so only an injected fault does that.
+// Two cases it cannot tell. A frame the link duplicated, one copy executed by the old peer and the
+// other refused by the new one, is reported not_executed (a restart takes far longer than a
+// frame, so only an injected fault does that). A peer's start HELLO still unread when a request
+// is sent makes that request uncertain though the peer never saw it (safe: nothing runs twice).
 // No heap: the waiting request's header and payload are kept for its retries.
 #include <stddef.h>
 #include <stdint.h>
@@ -68,8 +69,9 @@ class LinkRequester {
   size_t request(MessageId id, const uint8_t* payload, uint8_t len, bool ack_wanted, uint8_t* out) {
     FrameHeader f = header(id, len, ack_wanted ? flag_ack_wanted : 0);
     f.seq = seq_++;
-    waiting_ = ack_wanted;
-    if (waiting_) {
+    // a request without an answer leaves the one waiting, if any, waiting
+    if (ack_wanted) {
+      waiting_ = true;
       waiting_frame_ = f;
       for (size_t k = 0; k < len && k < max_payload_bytes; ++k) waiting_payload_[k] = payload[k];
       attempts_ = 1;

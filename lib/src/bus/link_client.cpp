@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "rig/io/error.hpp"
@@ -117,7 +118,7 @@ LinkReply LinkClient::call(rigfw::MessageId id, std::span<const std::uint8_t> pa
     }
   }
   end_.give_up();
-  throw Error(Exit::failed, fmt::format("{}: no answer from the board at {} ({} attempts, {} ms each)", what, link_.name(),
+  throw Error(Exit::failed, fmt::format("{}: no answer from the board at {} ({} attempts, {} ms each; it may have been executed, once)", what, link_.name(),
                                         options_.attempts, options_.timeout.count()));
 }
 

@@ -61,10 +61,12 @@ struct PtyBoard {
   void start(std::uint64_t seed) {
     thread = std::thread([this, seed] { run(seed); });
   }
-  ~PtyBoard() {
+  //! Stops the board's thread (before its counts are read).
+  void halt() {
     stop = true;
     if (thread.joinable()) thread.join();
   }
+  ~PtyBoard() { halt(); }
 
   void run(std::uint64_t seed) {
     std::mt19937_64 rng(seed);
@@ -113,7 +115,6 @@ TEST_CASE("link client: greets the board, a ping's pong comes back with its byte
   CHECK(pong.id == MessageId::pong);
   CHECK(pong.payload == stamp);
   CHECK(link.call(MessageId::param_set, set_payload(3), "set").id == MessageId::ack);
-  CHECK(board.handler.executions[3] == 1);
   CHECK(link.counters().greetings == 1);
   // a message the board does not take: refused, named
   try {
@@ -123,6 +124,8 @@ TEST_CASE("link client: greets the board, a ping's pong comes back with its byte
     CHECK(e.code() == rig::Exit::failed);
     CHECK(e.message() == "reset leg2.joint1: the board refused it: not_supported (detail 0)");
   }
+  board.halt();
+  CHECK(board.handler.executions[3] == 1);
 }
 
 TEST_CASE("link client: 10 % loss each way and a restart of the board: every command executed once or reported") {
@@ -143,6 +146,7 @@ TEST_CASE("link client: 10 % loss each way and a restart of the board: every com
       reported_at = k;
     }
   }
+  board.halt();
   int twice = 0, never = 0;
   for (int k = 0; k < 300; ++k) {
     twice += board.handler.executions[static_cast<std::size_t>(k)] > 1;
@@ -150,10 +154,11 @@ TEST_CASE("link client: 10 % loss each way and a restart of the board: every com
   }
   CHECK(twice == 0);
   CHECK(never == 0);
-  CHECK(reported <= 1);
-  if (reported == 1) CHECK(reported_at == 150);
+  CHECK(reported == 1);
+  CHECK(reported_at == 150);
   CHECK(link.counters().restarts == 1);
-  CHECK(link.counters().attempts > link.counters().requests); // losses were retried
+  // losses were retried: more frames than one per request and greeting
+  CHECK(link.counters().attempts > link.counters().requests + link.counters().greetings);
   MESSAGE(link.counters().requests << " requests, " << link.counters().attempts << " frames sent, "
                                    << link.counters().ignored << " late or repeated answers ignored");
 }

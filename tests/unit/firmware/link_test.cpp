@@ -238,6 +238,16 @@ TEST_CASE("link endpoint: a broadcast is executed and never answered; the emerge
   CHECK(send(board, handler, frame(MessageId::emergency_stop, {}, 0x44, 4, rigfw::bus_address(2, rigfw::every))).receipt.event ==
         LinkEvent::ignored);
   CHECK(handler.stops == 2);
+  // a stop with a seq from before the HELLO, and a stop repeated: executed each time, as new
+  e = send(board, handler, frame(MessageId::emergency_stop, {}, 0x44, 1));
+  CHECK(handler.stops == 3);
+  CHECK(reply_of(e).fault == Fault::stale_seq);
+  send(board, handler, frame(MessageId::emergency_stop, {}, 0x44, 5));
+  e = send(board, handler, frame(MessageId::emergency_stop, {}, 0x44, 5));
+  CHECK(e.receipt.event == LinkEvent::repeated);
+  CHECK(e.reply.h.msg_id == static_cast<uint8_t>(MessageId::ack));
+  CHECK(handler.stops == 5);
+  CHECK(handler.repeats == 0); // the handler was never told a stop is a repeat
 }
 
 namespace {
@@ -296,6 +306,16 @@ TEST_CASE("link requester: greets, matches answers by seq across the wrap, retri
   CHECK(p.carry(w, p.host.request(MessageId::param_get, index, 2, true, w), &value).result == LinkResult::done);
   REQUIRE(value.size() == 7);
   CHECK(rigfw::detail::get_u32(value.data() + 3) == 9);
+
+  // a request sent without wanting an answer (a streamed reference) leaves the waiting one waiting
+  const Decoded waiting = decode(w, p.host.request(MessageId::param_get, index, 2, true, w));
+  const auto streamed = set_payload(1, 11);
+  const Decoded fire_and_forget = decode(w, p.host.request(MessageId::param_set, streamed.data(), 6, false, w));
+  CHECK(p.host.waiting());
+  uint8_t streamed_reply[rigfw::max_wire_bytes];
+  CHECK(p.board.receive(fire_and_forget.h, fire_and_forget.payload.data(), p.handler, streamed_reply).reply_bytes == 0);
+  const Decoded value_reply = decode(streamed_reply, p.board.receive(waiting.h, waiting.payload.data(), p.handler, streamed_reply).reply_bytes);
+  CHECK(p.host.receive(value_reply.h, value_reply.payload.data()).result == LinkResult::done);
 
   // an answer that comes after the host gave up on its request is not taken for the next one
   Decoded given_up = decode(w, p.host.request(MessageId::param_get, index, 2, true, w));

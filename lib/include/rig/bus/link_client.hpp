@@ -47,7 +47,7 @@ class LinkClient {
   //! ("param_set leg0.joint1"). Errors (1): no answer; a NACK (its fault named); a restart of the
   //! board after an unanswered attempt (executed at most once, not sent again).
   LinkReply call(rigfw::MessageId id, std::span<const std::uint8_t> payload, const std::string& what);
-  //! A request sent once, answered by nobody (a streamed reference, a broadcast stop).
+  //! A request to the peer sent once, not answered (a streamed reference).
   void send(rigfw::MessageId id, std::span<const std::uint8_t> payload);
 
   [[nodiscard]] const LinkCounters& counters() const { return counters_; }
