@@ -41,10 +41,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 enable_testing()
 # libFuzzer targets (fuzz/): clang only, in the sanitizer tree; every object gets the fuzzer's
-# coverage counters, the targets alone link its driver
+# coverage counters (except the functions fuzz/coverage_ignore.txt names), the targets alone link
+# its driver
 option(RIG_FUZZ "build the libFuzzer targets (clang, with RIG_SANITIZE)" OFF)
 if(RIG_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_options(-fsanitize=fuzzer-no-link -fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/fuzz/coverage_ignore.txt)
   add_subdirectory(fuzz)
 endif()
 add_subdirectory(firmware)
