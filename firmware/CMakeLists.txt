@@ -13,12 +13,18 @@ target_include_directories(rigfw_core INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/hal>
   $<INSTALL_INTERFACE:${rigfw_install_dir}/core> $<INSTALL_INTERFACE:${rigfw_install_dir}/hal>)
 
+# a board's parameter description, share/rig/<board>-params.json, as the C++ it compiles
+# (cmake/ParamLayout.cmake), in generated/<board>/param_layout.hpp
+include(${CMAKE_SOURCE_DIR}/cmake/ParamLayout.cmake)
+set(rigfw_generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+rig_param_layout(${CMAKE_SOURCE_DIR}/share/rig/joint-params.json ${rigfw_generated_dir}/joint/param_layout.hpp joint)
+
 # the boards' headers are named from this folder: "airsat/airsat_app.hpp", "joint/joint_app.hpp"
 set(rigfw_boards airsat joint mainboard hip)
 foreach(board IN LISTS rigfw_boards)
   add_library(rigfw_${board} INTERFACE)
   target_include_directories(rigfw_${board} INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${rigfw_install_dir}>)
+    $<BUILD_INTERFACE:${rigfw_generated_dir}> $<INSTALL_INTERFACE:${rigfw_install_dir}>)
   target_link_libraries(rigfw_${board} INTERFACE rigfw_core)
 endforeach()
 
@@ -34,6 +40,7 @@ foreach(board IN LISTS rigfw_boards)
 endforeach()
 install(TARGETS ${rigfw_targets} EXPORT rigTargets)
 install(DIRECTORY core hal host ${rigfw_boards} DESTINATION ${rigfw_install_dir} FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY ${rigfw_generated_dir}/ DESTINATION ${rigfw_install_dir} FILES_MATCHING PATTERN "*.hpp")
 
 # Cross-compile check, one CTest per board CPU (Teensy 4.1: cortex-m7; Nano 33 IoT: cortex-m0plus).
 # Every core, hal and board header is compiled on its own, and every board's app is linked
@@ -59,7 +66,7 @@ if(RIG_TESTS AND RIG_ARM_GXX AND RIG_ARM_NM AND NOT RIG_SANITIZE)
   foreach(cpu cortex-m7 cortex-m0plus)
     add_test(NAME firmware.cross.${cpu}
       COMMAND ${CMAKE_COMMAND} -DGXX=${RIG_ARM_GXX} -DNM=${RIG_ARM_NM} -DCPU=${cpu}
-        -DFIRMWARE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross-${cpu}
+        -DFIRMWARE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DGENERATED_DIR=${rigfw_generated_dir} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cross-${cpu}
         "-DHEADERS=${rigfw_header_list}" "-DAPPS=${rigfw_board_list}"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/cross_check.cmake)
   endforeach()
@@ -72,6 +79,6 @@ find_program(RIG_ARM_OBJCOPY arm-none-eabi-objcopy)
 if(RIG_TESTS AND RIG_ARM_GXX AND RIG_ARM_NM AND RIG_ARM_OBJCOPY)
   add_test(NAME firmware.joint.ota-image
     COMMAND ${CMAKE_COMMAND} -DGXX=${RIG_ARM_GXX} -DNM=${RIG_ARM_NM} -DOBJCOPY=${RIG_ARM_OBJCOPY}
-      -DOTA_PUSH=$<TARGET_FILE:ota-push> -DFIRMWARE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+      -DOTA_PUSH=$<TARGET_FILE:ota-push> -DFIRMWARE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DGENERATED_DIR=${rigfw_generated_dir}
       -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/joint-ota -P ${CMAKE_CURRENT_SOURCE_DIR}/joint/ota/image_check.cmake)
 endif()

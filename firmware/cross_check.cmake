@@ -1,5 +1,5 @@
 # cmake -P script behind the firmware.cross.<cpu> tests (see CMakeLists.txt beside it).
-# Inputs: GXX, NM, CPU, FIRMWARE_DIR, OUT_DIR, HEADERS (include names, '|'-separated), APPS (board
+# Inputs: GXX, NM, CPU, FIRMWARE_DIR, GENERATED_DIR (the generated headers), OUT_DIR, HEADERS (include names, '|'-separated), APPS (board
 # folders with a link_check.cpp, '|'-separated).
 file(MAKE_DIRECTORY ${OUT_DIR})
 string(REPLACE "|" ";" headers "${HEADERS}")
@@ -7,7 +7,7 @@ string(REPLACE "|" ";" apps "${APPS}")
 
 set(flags -mcpu=${CPU} -mthumb -std=c++20 -Os -fno-exceptions -fno-rtti -fno-threadsafe-statics
   -ffunction-sections -fdata-sections -Wall -Wextra -Wpedantic -Werror
-  -I${FIRMWARE_DIR}/core -I${FIRMWARE_DIR}/hal -I${FIRMWARE_DIR})
+  -I${FIRMWARE_DIR}/core -I${FIRMWARE_DIR}/hal -I${FIRMWARE_DIR} -I${GENERATED_DIR})
 if(CPU STREQUAL "cortex-m7")
   list(APPEND flags -mfloat-abi=hard -mfpu=fpv5-d16)
 else()
@@ -51,10 +51,11 @@ foreach(app IN LISTS apps)
       message(FATAL_ERROR "the ${app} image for ${CPU} references '${f}' (${line}): board code must not need a heap, exceptions or RTTI")
     endif()
   endforeach()
-  # the app's own code is in the image, not only the runtime's
-  string(REGEX MATCH "\n[0-9a-f]+ [TW] [a-z]+::App<float>::tick\\([^\n]*\n" tick "\n${symbols}")
-  if(NOT tick)
-    message(FATAL_ERROR "the ${app} image for ${CPU} holds no App<float>::tick: the link check linked no app")
+  # the app's own code is in the image, not only the runtime's (a member of App<float>: tick may be
+  # inlined into main)
+  string(REGEX MATCH "\n[0-9a-f]+ [TWt] [a-z]+::App<float>::[a-z_]+\\([^\n]*\n" member "\n${symbols}")
+  if(NOT member)
+    message(FATAL_ERROR "the ${app} image for ${CPU} holds no member of App<float>: the link check linked no app")
   endif()
 endforeach()
 string(REPLACE ";" ", " app_names "${apps}")

@@ -92,6 +92,24 @@ class App {
     reference_arrived_ = true;
   }
 
+  //! A command from the bus (start, stop, reset), as the same line on the serial console.
+  void command(Io<S>& io, rigfw::BoardEvent event) { apply(io, event, io.clock.now_ms()); }
+
+  //! New settings (the bus's parameters), taken only while the joint does not run: false, and
+  //! nothing changed, in READY or RUNNING.
+  bool reconfigure(const Config<S>& config) {
+    if (machine_.state == rigfw::BoardState::ready || machine_.state == rigfw::BoardState::running) return false;
+    config_ = config;
+    law_ = controller(config.gains, period_s(), config.supply_V);
+    // the angles are read anew from the (maybe new) encoder zeros
+    link_angle_ = {};
+    motor_angle_ = {};
+    have_rate_ = false;
+    return true;
+  }
+
+  [[nodiscard]] const Config<S>& config() const { return config_; }
+
   //! Call from the main loop, at least once a period: serial commands are taken on every call, the
   //! control period runs when due (every period_us on the clock, without drift). True when it ran.
   bool tick(Io<S>& io) {

@@ -1,10 +1,13 @@
-// The joint app built for the board's CPU as a test (firmware/CMakeLists.txt): App<float> on a hal
-// whose methods only touch volatile memory, so the linker must resolve everything the portable
-// code needs without a heap, exceptions or RTTI. A link check, not a board port: the Nano 33 IoT's
+// The joint app built for the board's CPU as a test (firmware/CMakeLists.txt): App<float> and its
+// leg bus end (its parameters, JointLink, LinkPort) on a hal whose methods only touch volatile
+// memory, so the linker must resolve everything the portable code needs without a heap,
+// exceptions or RTTI. A link check, not a board port: the Nano 33 IoT's
 // drivers (AS5048B over I2C, the DRV8871's PWM pins, the reed switches' inputs) would implement
 // the same righal interfaces.
 #include "joint/joint_app.hpp"
-#include "joint/settings.hpp"
+#include "joint/joint_link.hpp"
+#include "joint/joint_params.hpp"
+#include "rigfw/link_port.hpp"
 
 namespace {
 
@@ -16,7 +19,9 @@ volatile bool g_motor_reverse;
 volatile float g_motor_duty;
 volatile char g_tx;
 volatile int g_rx = -1;
-volatile uint8_t g_flash[256];
+volatile uint8_t g_flash[1024];
+volatile int g_bus_rx = -1;
+volatile char g_bus_tx;
 
 struct BoardClock final : righal::Clock {
   uint32_t now_us() override { return g_us; }
@@ -27,6 +32,14 @@ struct BoardSerial final : righal::Serial {
   size_t write(const char* data, size_t size) override {
     if (size > 0) g_tx = data[0];
     return size > 0 ? 1u : 0u;
+  }
+};
+// the leg bus's UART (an RS-485 transceiver's driver enabled while it sends)
+struct BusSerial final : righal::Serial {
+  int read() override { return g_bus_rx; }
+  size_t write(const char* data, size_t size) override {
+    for (size_t k = 0; k < size; ++k) g_bus_tx = data[k];
+    return size;
   }
 };
 struct BoardMotor final : righal::MotorDriver<float> {
@@ -47,10 +60,10 @@ struct BoardEncoder final : righal::AbsoluteEncoder {
 };
 struct BoardFlash final : righal::Flash {
   uint32_t size() override { return sizeof(g_flash); }
-  uint32_t erase_unit() override { return 64; }
+  uint32_t erase_unit() override { return 256; }
   uint32_t write_unit() override { return 4; }
   righal::FlashResult erase(uint32_t offset) override {
-    for (uint32_t k = 0; k < 64; ++k) g_flash[offset + k] = 0xFF;
+    for (uint32_t k = 0; k < 256; ++k) g_flash[offset + k] = 0xFF;
     return righal::FlashResult::ok;
   }
   righal::FlashResult write(uint32_t offset, const uint8_t* data, uint32_t n) override {
@@ -76,20 +89,20 @@ int main() {
   static BoardSwitches switches;
   static joint::Io<float> io{clock, serial, motor, link, motor_side, switches};
   static BoardFlash flash;
+  static BusSerial bus;
+  // the board's parameters (the description's defaults on a new board), its app and its bus end
+  static const joint::ParamPlaces places{256, 512, 0};
+  static joint::ParamStore params = joint::make_param_store(places);
+  (void)joint::load_params(params, flash, places);
   static joint::Config<float> config;
-  // the board's own settings, or the design's gains written there on first boot
-  static joint::Settings settings;
-  if (joint::load_settings(flash, 0, settings) != rigfw::RecordStatus::ok) {
-    settings.K_state[0] = -153.2865f;
-    settings.K_state[1] = 4.220591f;
-    settings.K_state[2] = 413.76083f;
-    settings.K_integral = -1010.9695f;
-    (void)joint::store_settings(flash, 0, settings);
-  }
-  joint::apply_settings(settings, config);
+  joint::apply_params(params, config);
   static joint::App<float> app(config);
+  static joint::JointLink<float> bus_link(app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
+  static rigfw::LinkPort port(joint::link_address(params), static_cast<uint16_t>(g_counts[0] | 1u));
+  port.start(bus, rigfw::main_board_address);
   for (;;) {
-    if (app.tick(io)) app.set_reference(static_cast<float>(g_counts[0]) * 1e-4f, 0.0f);
+    port.poll(bus, bus_link);
+    app.tick(io);
     g_us = g_us + 100u;
   }
 }

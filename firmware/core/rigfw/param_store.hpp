@@ -71,6 +71,19 @@ int newest_page(righal::Flash& flash, const uint32_t (&pages)[2], uint16_t layou
 }
 } // namespace detail
 
+//! True when every default lies within its limits and no name is used twice (a generated
+//! description checks itself with it: cmake/ParamLayout.cmake).
+template <size_t N>
+constexpr bool layout_consistent(const ParamLayout<N>& layout) {
+  for (size_t k = 0; k < N; ++k) {
+    const ParamSpec& p = layout.params[k];
+    if (!(p.min <= p.default_value && p.default_value <= p.max)) return false;
+    for (size_t j = 0; j < k; ++j)
+      if (detail::same_name(layout.params[j].name, p.name)) return false;
+  }
+  return true;
+}
+
 template <size_t N>
 class ParamStore {
  public:
@@ -133,9 +146,15 @@ class ParamStore {
 
   //! Sets parameter `index` (the bus's param_set): none, or the fault refusing it.
   Fault set(uint16_t index, float value) {
+    if (index < N && layout_.params[index].access == ParamAccess::read_only) return Fault::read_only;
+    return assign(index, value);
+  }
+
+  //! Sets parameter `index` whatever its access, within its limits: the board's own writes (its
+  //! identity, a calibration, a migration). none, or the fault refusing it.
+  Fault assign(uint16_t index, float value) {
     if (index >= N) return Fault::unknown_parameter;
     const ParamSpec& spec = layout_.params[index];
-    if (spec.access == ParamAccess::read_only) return Fault::read_only;
     if (!(value >= spec.min && value <= spec.max)) return Fault::out_of_range; // NaN too
     image_.values[index] = value;
     return Fault::none;

@@ -2,12 +2,12 @@
 # built for the Nano 33 IoT's Cortex-M0+ and linked for the primary OTA slot (joint_slot.ld,
 # vector_table.cpp), its flash use checked against the slot and its RAM use against the SAMD21's
 # 32 KiB, then the raw binary packed by ota-push into the image an update carries, and inspected.
-# Inputs: GXX, NM, OBJCOPY, OTA_PUSH, FIRMWARE_DIR, OUT_DIR.
+# Inputs: GXX, NM, OBJCOPY, OTA_PUSH, FIRMWARE_DIR, GENERATED_DIR (the generated headers), OUT_DIR.
 file(MAKE_DIRECTORY ${OUT_DIR})
 set(here ${FIRMWARE_DIR}/joint/ota)
 set(flags -mcpu=cortex-m0plus -mthumb -mfloat-abi=soft -std=c++20 -Os -fno-exceptions -fno-rtti -fno-threadsafe-statics
   -ffunction-sections -fdata-sections -Wall -Wextra -Wpedantic -Werror
-  -I${FIRMWARE_DIR}/core -I${FIRMWARE_DIR}/hal -I${FIRMWARE_DIR})
+  -I${FIRMWARE_DIR}/core -I${FIRMWARE_DIR}/hal -I${FIRMWARE_DIR} -I${GENERATED_DIR})
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -40,10 +40,14 @@ address_of(joint_bss_end bss_end)
 if(NOT vectors EQUAL 8448)
   message(FATAL_ERROR "the vector table is at ${vectors}; expected 0x2100, the primary slot (0x2000) after the 256-byte image header")
 endif()
-string(REGEX MATCH "\n[0-9a-f]+ [TW] joint::App<float>::tick\\(" tick "${symbols}")
-if(NOT tick)
-  message(FATAL_ERROR "the joint image holds no joint::App<float>::tick: no app was linked")
-endif()
+# the app and its bus end are in the image (a member of App<float>, tick may be inlined into main;
+# the bus handler's virtual handle() cannot be)
+foreach(member "joint::App<float>::[a-z_]+" "joint::JointLink<float>::handle")
+  string(REGEX MATCH "\n[0-9a-f]+ [TWt] ${member}\\(" found "${symbols}")
+  if(NOT found)
+    message(FATAL_ERROR "the joint image holds no ${member}: no app was linked")
+  endif()
+endforeach()
 
 run(${OBJCOPY} -O binary ${OUT_DIR}/joint.elf ${OUT_DIR}/joint.bin)
 file(SIZE ${OUT_DIR}/joint.bin bin_bytes)

@@ -1,0 +1,320 @@
+// The joint board on its leg bus (joint/joint_link.hpp over rigfw/link_port.hpp): the main board's
+// asking end (rigfw/link_requester.hpp) talks to a joint app on the host hal with the SAMD21's
+// emulated flash, in bytes on the wire: its parameters as share/rig/joint-params.json describes
+// them (names, defaults, access, limits), set and saved across a power cycle, refused while it
+// runs; references answered with its state, the stop and the reset, its identity and its
+// encoders' calibration; a layout-1 record migrated; the reference watchdog from its parameter.
+// CI.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "joint/joint_link.hpp"
+#include "rigfw/frame_decoder.hpp"
+#include "rigfw/link_port.hpp"
+#include "rigfw/link_requester.hpp"
+#include "righost/emulated_samd21_flash.hpp"
+#include "righost/host_io.hpp"
+#include "righost/joint_host.hpp"
+
+using rigfw::Fault;
+using rigfw::LinkResult;
+using rigfw::MessageId;
+
+namespace {
+
+const joint::ParamPlaces places = joint::param_places(rigfw::joint_ota_layout);
+constexpr rigfw::OtaVersion firmware{1, 4, 0};
+
+// one joint board as it boots: its parameters from flash, the app configured from them, its port
+// at the address its identity gives
+struct Board {
+  righost::JointHost<float> host;
+  righost::Serial bus;
+  righost::EmulatedSamd21Flash& flash;
+  joint::ParamStore params = joint::make_param_store(places);
+  rigfw::ParamSource source;
+  joint::App<float> app;
+  joint::JointLink<float> link;
+  rigfw::LinkPort port;
+
+  Board(righost::EmulatedSamd21Flash& f, uint16_t session)
+      : flash(f), source(joint::load_params(params, f, places)), app(configured(params)),
+        link(app, host.io, params, f, firmware), port(joint::link_address(params), session) {}
+
+  static joint::Config<float> configured(const joint::ParamStore& p) {
+    joint::Config<float> c;
+    joint::apply_params(p, c);
+    return c;
+  }
+};
+
+// the main board's end of the leg bus to one joint
+struct Master {
+  rigfw::LinkRequester req;
+  std::vector<uint8_t> payload; // the last data reply's
+
+  explicit Master(uint8_t joint_address) : req(rigfw::main_board_address, joint_address, 40) {}
+
+  // sends `n` wire bytes to the board, lets it answer, and takes what it wrote
+  rigfw::LinkResponse exchange(Board& b, const uint8_t* wire, size_t n) {
+    b.bus.incoming.insert(b.bus.incoming.end(), wire, wire + n);
+    b.port.poll(b.bus, b.link);
+    rigfw::LinkResponse last;
+    rigfw::FrameDecoder d;
+    for (char c : b.bus.sent)
+      if (d.push(static_cast<uint8_t>(c)) == rigfw::FrameStatus::ok) {
+        last = req.receive(d.header(), d.payload());
+        if (last.payload != nullptr) payload.assign(last.payload, last.payload + last.len);
+      }
+    b.bus.sent.clear();
+    return last;
+  }
+  void greet(Board& b) {
+    uint8_t wire[rigfw::max_wire_bytes];
+    REQUIRE(exchange(b, wire, req.hello(wire)).result == LinkResult::greeted);
+  }
+  rigfw::LinkResponse ask(Board& b, MessageId id, const std::vector<uint8_t>& p = {}, bool ack = true) {
+    uint8_t wire[rigfw::max_wire_bytes];
+    return exchange(b, wire, req.request(id, p.data(), static_cast<uint8_t>(p.size()), ack, wire));
+  }
+};
+
+std::vector<uint8_t> index_bytes(uint16_t i) { return {static_cast<uint8_t>(i), static_cast<uint8_t>(i >> 8)}; }
+std::vector<uint8_t> set_bytes(uint16_t i, float v) {
+  std::vector<uint8_t> p = index_bytes(i);
+  const uint32_t b = rigfw::float_bits(v);
+  for (int k = 0; k < 4; ++k) p.push_back(static_cast<uint8_t>(b >> (8 * k)));
+  return p;
+}
+float value_of(const std::vector<uint8_t>& param_value) { return rigfw::bits_float(rigfw::detail::get_u32(param_value.data() + 3)); }
+
+nlohmann::json description() {
+  std::ifstream in(std::string(RIG_SOURCE_SHARE) + "/joint-params.json");
+  REQUIRE(in);
+  return nlohmann::json::parse(in);
+}
+
+std::vector<uint8_t> reference(uint8_t leg, uint8_t joint, rigfw::LegMode mode, float theta) {
+  std::vector<uint8_t> p(rigfw::reference_message_bytes);
+  rigfw::encode(rigfw::JointReference<float>{{leg, joint}, mode, theta, 0.0f}, p.data());
+  return p;
+}
+
+// the app's control periods for `ms` milliseconds (its clock in ms, its period 5 ms)
+void run_for(Board& b, uint32_t ms) {
+  for (uint32_t k = 0; k < ms; ++k) {
+    ++b.host.clock.now;
+    b.app.tick(b.host.io);
+  }
+}
+
+} // namespace
+
+TEST_CASE("joint link: the parameters are share/rig/joint-params.json's, listed, read and typed over the bus") {
+  righost::EmulatedSamd21Flash flash;
+  Board b(flash, 7);
+  CHECK(b.source == rigfw::ParamSource::defaults);
+  Master m(b.port.endpoint().address());
+  m.greet(b);
+  const nlohmann::json d = description();
+  CHECK(d.at("layout").get<int>() == joint::param_layout.layout);
+  const auto& list = d.at("parameters");
+  REQUIRE(list.size() == joint::param_count);
+  for (uint16_t i = 0; i < list.size(); ++i) {
+    CAPTURE(i);
+    REQUIRE(m.ask(b, MessageId::param_list, index_bytes(i)).result == LinkResult::done);
+    REQUIRE(m.payload.size() >= 5);
+    CHECK(rigfw::detail::get_u16(m.payload.data() + 2) == joint::param_count);
+    CHECK(std::string(m.payload.begin() + 5, m.payload.end()) == list[i].at("name").get<std::string>());
+    const bool read_only = list[i].value("access", "read_write") == "read_only";
+    CHECK(m.payload[4] == (read_only ? rigfw::param_type_read_only : rigfw::param_type_f32));
+    REQUIRE(m.ask(b, MessageId::param_get, index_bytes(i)).result == LinkResult::done);
+    CHECK(value_of(m.payload) == doctest::Approx(list[i].at("default").get<double>()).epsilon(1e-7));
+  }
+  const auto past = m.ask(b, MessageId::param_get, index_bytes(joint::param_count));
+  CHECK(past.result == LinkResult::refused);
+  CHECK(past.fault == Fault::unknown_parameter);
+  // the firmware's own period is the one the description reports
+  CHECK(joint::param(b.params, joint::Param::control_period_us) == float(b.app.config().period_us));
+}
+
+TEST_CASE("joint link: a set is checked, taken at once, saved, and loaded at the next boot") {
+  righost::EmulatedSamd21Flash flash;
+  {
+    Board b(flash, 7);
+    Master m(b.port.endpoint().address());
+    m.greet(b);
+    const auto bad = m.ask(b, MessageId::param_set, set_bytes(joint::Param::spring_extension_max, 2.0f));
+    CHECK(bad.result == LinkResult::refused);
+    CHECK(bad.fault == Fault::out_of_range);
+    CHECK(bad.detail == joint::Param::spring_extension_max);
+    const auto nan = m.ask(b, MessageId::param_set, set_bytes(joint::Param::k_integral, std::nanf("")));
+    CHECK(nan.fault == Fault::out_of_range);
+    const auto ro = m.ask(b, MessageId::param_set, set_bytes(joint::Param::leg, 2.0f));
+    CHECK(ro.fault == Fault::read_only);
+    CHECK(m.ask(b, MessageId::param_set, set_bytes(joint::Param::k_theta_j, -153.2865f)).result == LinkResult::done);
+    CHECK(m.ask(b, MessageId::param_set, set_bytes(joint::Param::reference_timeout_ms, 40.0f)).result == LinkResult::done);
+    // the app runs the new values before any save
+    CHECK(b.app.config().gains.K_state[0] == -153.2865f);
+    CHECK(b.app.config().reference_timeout_us == 40000u);
+    REQUIRE(m.ask(b, MessageId::param_save).result == LinkResult::done);
+    // set after the save: lost with the power
+    CHECK(m.ask(b, MessageId::param_set, set_bytes(joint::Param::k_omega_j, 4.22f)).result == LinkResult::done);
+  }
+  Board again(flash, 8);
+  CHECK(again.source == rigfw::ParamSource::flash);
+  CHECK(joint::param(again.params, joint::Param::k_theta_j) == -153.2865f);
+  CHECK(joint::param(again.params, joint::Param::reference_timeout_ms) == 40.0f);
+  CHECK(joint::param(again.params, joint::Param::k_omega_j) == 0.0f);
+  CHECK(again.app.config().gains.K_state[0] == -153.2865f);
+}
+
+TEST_CASE("joint link: references start the joint and are answered with its state; changes wait until it stops") {
+  righost::EmulatedSamd21Flash flash;
+  Board b(flash, 7);
+  Master m(b.port.endpoint().address());
+  m.greet(b);
+  const rigfw::Identity me = b.link.identity();
+  REQUIRE(me.joint == 1);
+  // another joint's reference is not this board's
+  CHECK(m.ask(b, MessageId::joint_reference, reference(me.leg, 2, rigfw::LegMode::run, 0.1f)).fault == Fault::bad_payload);
+  CHECK(b.app.state() == rigfw::BoardState::idle);
+
+  // the first starts it; entering RUNNING it holds where it is (joint_app.hpp), and follows the next
+  b.host.link_encoder.angle_rad = b.host.motor_encoder.angle_rad = 0.05;
+  const auto r = m.ask(b, MessageId::joint_reference, reference(me.leg, me.joint, rigfw::LegMode::run, 0.2f));
+  REQUIRE(r.result == LinkResult::done);
+  CHECK(r.id == MessageId::joint_state);
+  run_for(b, 10);
+  CHECK(b.app.state() == rigfw::BoardState::running);
+  CHECK(b.app.telemetry().theta_ref_rad == doctest::Approx(0.05).epsilon(1e-3));
+  REQUIRE(m.ask(b, MessageId::joint_reference, reference(me.leg, me.joint, rigfw::LegMode::run, 0.2f)).result == LinkResult::done);
+  run_for(b, 10);
+  CHECK(b.app.telemetry().theta_ref_rad == 0.2f);
+  rigfw::JointState<float> s;
+  REQUIRE(m.ask(b, MessageId::joint_reference, reference(me.leg, me.joint, rigfw::LegMode::hold, 0.5f)).result == LinkResult::done);
+  REQUIRE(rigfw::decode(m.payload.data(), m.payload.size(), s));
+  CHECK(s.state == rigfw::BoardState::running);
+  CHECK(s.from.leg == me.leg);
+  CHECK(s.from.joint == me.joint);
+  CHECK(b.app.telemetry().theta_ref_rad == 0.2f); // hold: where the last reference put it
+
+  const auto set = m.ask(b, MessageId::param_set, set_bytes(joint::Param::k_theta_j, 1.0f));
+  CHECK(set.fault == Fault::refused_in_state);
+  CHECK(set.detail == static_cast<uint8_t>(rigfw::BoardState::running));
+  CHECK(m.ask(b, MessageId::param_save).fault == Fault::refused_in_state);
+  CHECK(m.ask(b, MessageId::encoder_calibrate, {255}).fault == Fault::refused_in_state);
+  CHECK(flash.erases == 0);
+
+  // the stop, wanting no answer (as the main board sends it): latched until a reset
+  CHECK(m.ask(b, MessageId::emergency_stop, {}, false).result == LinkResult::none);
+  CHECK(b.app.state() == rigfw::BoardState::emergency);
+  CHECK(m.ask(b, MessageId::joint_reference, reference(me.leg, me.joint, rigfw::LegMode::run, 0.2f)).result == LinkResult::done);
+  run_for(b, 20);
+  CHECK(b.app.state() == rigfw::BoardState::emergency);
+  CHECK(m.ask(b, MessageId::reset).result == LinkResult::done);
+  CHECK(b.app.state() == rigfw::BoardState::idle);
+  CHECK(m.ask(b, MessageId::param_set, set_bytes(joint::Param::k_theta_j, 1.0f)).result == LinkResult::done);
+}
+
+TEST_CASE("joint link: the watchdog's timeout is its parameter") {
+  righost::EmulatedSamd21Flash flash;
+  Board b(flash, 7);
+  REQUIRE(b.app.config().reference_timeout_us == 100000u); // the description's default, 100 ms
+  Master m(b.port.endpoint().address());
+  m.greet(b);
+  const rigfw::Identity me = b.link.identity();
+  for (int k = 0; k < 10; ++k) {
+    REQUIRE(m.ask(b, MessageId::joint_reference, reference(me.leg, me.joint, rigfw::LegMode::run, 0.1f)).result == LinkResult::done);
+    run_for(b, 10);
+  }
+  CHECK_FALSE(b.app.telemetry().reference_timed_out);
+  run_for(b, 90);
+  CHECK_FALSE(b.app.telemetry().reference_timed_out);
+  run_for(b, 15);
+  CHECK(b.app.telemetry().reference_timed_out);
+  CHECK(b.app.telemetry().reference_timeouts == 1);
+}
+
+TEST_CASE("joint link: identity, set once and kept, moves the board to its new address") {
+  righost::EmulatedSamd21Flash flash;
+  {
+    Board b(flash, 7);
+    CHECK(b.port.endpoint().address() == rigfw::leg_board_address(0, 1));
+    Master m(b.port.endpoint().address());
+    m.greet(b);
+    REQUIRE(m.ask(b, MessageId::identity_get).result == LinkResult::done);
+    REQUIRE(m.payload.size() == rigfw::identity_bytes);
+    CHECK(m.payload[0] == 0);
+    CHECK(m.payload[1] == 1);
+    CHECK(m.payload[2] == 1);
+    CHECK(m.payload[3] == 4);
+    CHECK(m.payload[4] == 0);
+    CHECK(rigfw::detail::get_u32(m.payload.data() + 5) == rigfw::schema_hash);
+    CHECK(m.ask(b, MessageId::identity_set, {4, 1}).fault == Fault::bad_payload);
+    CHECK(m.ask(b, MessageId::identity_set, {2, 0}).fault == Fault::bad_payload); // joint 0 is the hip board
+    REQUIRE(m.ask(b, MessageId::identity_set, {2, 2}).result == LinkResult::done);
+    REQUIRE(m.ask(b, MessageId::identity_get).result == LinkResult::done);
+    CHECK(m.payload[0] == 2);
+    CHECK(m.payload[1] == 2);
+  }
+  Board after(flash, 8);
+  CHECK(after.port.endpoint().address() == rigfw::leg_board_address(2, 2));
+  CHECK(after.link.identity().leg == 2);
+}
+
+TEST_CASE("joint link: the encoders' present readings become their zeros") {
+  righost::EmulatedSamd21Flash flash;
+  Board b(flash, 7);
+  b.host.link_encoder.angle_rad = 0.75;
+  b.host.motor_encoder.angle_rad = -0.5;
+  uint32_t link_counts = 0, motor_counts = 0;
+  REQUIRE(b.host.link_encoder.read(link_counts));
+  REQUIRE(b.host.motor_encoder.read(motor_counts));
+  Master m(b.port.endpoint().address());
+  m.greet(b);
+  CHECK(m.ask(b, MessageId::encoder_calibrate, {3}).fault == Fault::bad_payload);
+  REQUIRE(m.ask(b, MessageId::encoder_calibrate, {255}).result == LinkResult::done);
+  REQUIRE(m.payload.size() == rigfw::encoder_offsets_bytes);
+  CHECK(rigfw::bits_float(rigfw::detail::get_u32(m.payload.data())) == float(link_counts));
+  CHECK(rigfw::bits_float(rigfw::detail::get_u32(m.payload.data() + 4)) == float(motor_counts));
+  run_for(b, 10);
+  CHECK(std::abs(b.app.telemetry().theta_j_rad) < 1e-6f);
+  CHECK(std::abs(b.app.telemetry().theta_m_rad) < 1e-6f);
+  // an encoder that does not answer
+  b.host.motor_encoder.answers = false;
+  const auto failed = m.ask(b, MessageId::encoder_calibrate, {1});
+  CHECK(failed.fault == Fault::calibration_failed);
+  CHECK(failed.detail == 1);
+}
+
+TEST_CASE("joint link: a board with only the layout-1 record migrates it by name") {
+  righost::EmulatedSamd21Flash flash;
+  joint::Settings old;
+  old.leg = 3;
+  old.joint = 2;
+  old.link_zero_counts = 4021;
+  old.motor_zero_counts = 99999; // outside the 14-bit limit: the default stays
+  old.K_state[0] = -153.2865f;
+  old.K_integral = -1010.9695f;
+  REQUIRE(joint::store_settings(flash, places.settings_v1, old) == righal::FlashResult::ok);
+  {
+    Board b(flash, 7);
+    CHECK(b.source == rigfw::ParamSource::migrated);
+    CHECK(b.port.endpoint().address() == rigfw::leg_board_address(3, 2));
+    CHECK(joint::param(b.params, joint::Param::link_zero_counts) == 4021.0f);
+    CHECK(joint::param(b.params, joint::Param::motor_zero_counts) == 0.0f);
+    CHECK(b.app.config().gains.K_integral == -1010.9695f);
+    CHECK(b.app.config().spring_extension_max_rad == 0.35f);
+    REQUIRE(b.params.save(flash) == righal::FlashResult::ok);
+  }
+  Board after(flash, 8);
+  CHECK(after.source == rigfw::ParamSource::flash);
+  CHECK(joint::param(after.params, joint::Param::k_theta_j) == -153.2865f);
+}
