@@ -318,3 +318,67 @@ TEST_CASE("joint link: a board with only the layout-1 record migrates it by name
   CHECK(after.source == rigfw::ParamSource::flash);
   CHECK(joint::param(after.params, joint::Param::k_theta_j) == -153.2865f);
 }
+
+TEST_CASE("joint link: a save over the bus cut at every flash operation boots with the old copy or the new, never a mix") {
+  // the values before (saved once) and the values the cut save carries
+  const auto configure = [](Board& b, Master& m, float k) {
+    REQUIRE(m.ask(b, MessageId::param_set, set_bytes(joint::Param::k_theta_j, k)).result == LinkResult::done);
+    REQUIRE(m.ask(b, MessageId::param_set, set_bytes(joint::Param::k_integral, 10 * k)).result == LinkResult::done);
+    REQUIRE(m.ask(b, MessageId::param_set, set_bytes(joint::Param::supply_V, 6 + k)).result == LinkResult::done);
+  };
+  righost::EmulatedSamd21Flash base;
+  {
+    Board b(base, 7);
+    Master m(b.port.endpoint().address());
+    m.greet(b);
+    configure(b, m, 1);
+    REQUIRE(m.ask(b, MessageId::param_save).result == LinkResult::done);
+  }
+  // how many flash operations a whole second save takes
+  std::uint64_t operations = 0;
+  {
+    righost::EmulatedSamd21Flash f = base;
+    const std::uint64_t before = f.operations();
+    Board b(f, 8);
+    Master m(b.port.endpoint().address());
+    m.greet(b);
+    configure(b, m, 2);
+    REQUIRE(m.ask(b, MessageId::param_save).result == LinkResult::done);
+    operations = f.operations() - before;
+  }
+  REQUIRE(operations >= 3); // an erase, the record's writes, its CRC last
+  int tried = 0, old_copies = 0, new_copies = 0;
+  for (const bool tear : {false, true})
+    for (std::int64_t cut = 0; cut <= static_cast<std::int64_t>(operations); ++cut) {
+      CAPTURE(cut);
+      CAPTURE(tear);
+      righost::EmulatedSamd21Flash f = base;
+      {
+        Board b(f, 9);
+        Master m(b.port.endpoint().address());
+        m.greet(b);
+        configure(b, m, 2);
+        f.operations_before_cut = cut;
+        f.tear_cut_operation = tear;
+        const auto r = m.ask(b, MessageId::param_save);
+        if (cut < static_cast<std::int64_t>(operations)) {
+          CHECK(r.fault == Fault::flash_failed);
+        } else {
+          CHECK(r.result == LinkResult::done);
+        }
+      }
+      f.power_on();
+      Board after(f, 10);
+      REQUIRE(after.source == rigfw::ParamSource::flash);
+      const float k = joint::param(after.params, joint::Param::k_theta_j);
+      CHECK((k == 1.0f || k == 2.0f));
+      CHECK(joint::param(after.params, joint::Param::k_integral) == 10 * k);
+      CHECK(joint::param(after.params, joint::Param::supply_V) == 6 + k);
+      ++tried;
+      (k == 1.0f ? old_copies : new_copies) += 1;
+    }
+  CHECK(tried == 2 * (static_cast<int>(operations) + 1));
+  CHECK(old_copies > 0);
+  CHECK(new_copies >= 2); // the save that was not cut, torn or not
+  MESSAGE("cut points tried: " << tried << " (" << operations << " flash operations a save)");
+}
