@@ -18,6 +18,7 @@ target_include_directories(rigfw_core INTERFACE
 include(${CMAKE_SOURCE_DIR}/cmake/ParamLayout.cmake)
 set(rigfw_generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 rig_param_layout(${CMAKE_SOURCE_DIR}/share/rig/joint-params.json ${rigfw_generated_dir}/joint/param_layout.hpp joint)
+rig_param_layout(${CMAKE_SOURCE_DIR}/share/rig/hip-params.json ${rigfw_generated_dir}/hip/param_layout.hpp hip)
 
 # the boards' headers are named from this folder: "airsat/airsat_app.hpp", "joint/joint_app.hpp"
 set(rigfw_boards airsat joint mainboard hip)

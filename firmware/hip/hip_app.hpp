@@ -11,7 +11,8 @@
 // both limited to the driver's supply. The main board's mode (rigfw/leg_messages.hpp): run follows
 // the references; hold keeps the hip at its smoothed reference and stops the wheel; low_power
 // turns both motors off. A fault turns both motors off and is latched, with its code, until a
-// reset. A board of its own, not a mode of the joint board: its hardware (two drivers, a hip
+// reset. A watchdog (Config::reference_timeout_us) holds a RUNNING board (hip kept, wheel stopped)
+// when the main board's references stop. A board of its own, not a mode of the joint board: its hardware (two drivers, a hip
 // encoder and a wheel counter, no spring, no end switches) and its laws (two PIDs, no state
 // space) share nothing with a non-rigid joint but the run states and the fault codes, which both
 // take from firmware/core. Units: SI, radians; angular speeds at the wheel and at the hip.
@@ -50,6 +51,9 @@ struct Config {
   S wheel_feedforward_V_s = S(0.55); //!< volts per rad/s of wheel reference (LWR.xml pidspeed kf 0.55)
   S wheel_counts_per_turn = S(700.8); //!< counter edges per wheel turn (LWR.xml encoder ppr 700.8 = 16 x 43.8)
   rigfw::AbsoluteAngleConfig hip_encoder; //!< the hip's absolute encoder, on the hip axis
+  //! RUNNING with no reference for longer than this: hold (the hip at its smoothed reference, the
+  //! wheel stopped) until one arrives (0: no watchdog). A few of the main board's reference periods.
+  uint32_t reference_timeout_us = 0;
 };
 
 //! The hal the app runs on.
@@ -78,6 +82,8 @@ struct Telemetry {
   S wheel_rad_s = S(0);
   S hip_V = S(0);
   S wheel_V = S(0);
+  bool reference_timed_out = false; //!< holding since the references stopped
+  uint32_t reference_timeouts = 0;  //!< times the watchdog has fired
 };
 
 template <class S>
@@ -91,10 +97,37 @@ class App {
     tel_.hip_ref_rad = ref.hip_rad;
     tel_.wheel_ref_rad_s = ref.wheel_rad_s;
     if (ref.mode != rigfw::LegMode::low_power) start_wanted_ = true;
+    reference_arrived_ = true;
+    arrival_stamped_ = false;
+  }
+  //! The same, taken off the bus at clock reading `arrived_us`: the watchdog counts from then
+  //! rather than from the next control period.
+  void set_reference(const rigfw::HipReference<S>& ref, uint32_t arrived_us) {
+    set_reference(ref);
+    arrival_stamped_ = true;
+    arrival_us_ = arrived_us;
   }
 
   //! A manual reset: clears the fault, back to IDLE with the motors off.
   void reset() { reset_wanted_ = true; }
+
+  //! The emergency stop: both motors off now, EMERGENCY from the next period, latched until a reset.
+  void stop(Io<S>& io) {
+    stop_wanted_ = true;
+    motors_off(io);
+  }
+
+  //! New settings (the bus's parameters), taken only while the board does not run: false, and
+  //! nothing changed, in READY or RUNNING.
+  bool reconfigure(const Config<S>& config) {
+    if (machine_.state == rigfw::BoardState::ready || machine_.state == rigfw::BoardState::running) return false;
+    config_ = config;
+    hip_angle_ = {};
+    primed_ = false;
+    return true;
+  }
+
+  [[nodiscard]] const Config<S>& config() const { return config_; }
 
   //! Call from the main loop, at least once a period; the period runs when due. True when it ran.
   bool tick(Io<S>& io) {
@@ -123,7 +156,10 @@ class App {
     if (reset_wanted_) {
       event = rigfw::BoardEvent::reset;
       tel_.fault = rigfw::LegFault::none;
-      reset_wanted_ = start_wanted_ = false;
+      reset_wanted_ = start_wanted_ = stop_wanted_ = false;
+    } else if (stop_wanted_) {
+      event = rigfw::BoardEvent::stop;
+      stop_wanted_ = start_wanted_ = false;
     } else if (start_wanted_) {
       event = rigfw::BoardEvent::start;
       start_wanted_ = false;
@@ -140,6 +176,7 @@ class App {
     // a start from countdown 0 passes READY on the same period
     if (machine_.state == rigfw::BoardState::ready) rigfw::board_step(config_.board, machine_, rigfw::BoardEvent::none, now_ms);
     tel_.state = machine_.state;
+    watch_references(io.clock.now_us(), before);
     const bool run = machine_.state == rigfw::BoardState::running && tel_.mode != rigfw::LegMode::low_power;
     if (!run || before != rigfw::BoardState::running) enter_rest();
     if (run) control(io);
@@ -161,6 +198,23 @@ class App {
     last_count_ = count;
     primed_ = true;
     return rigfw::LegFault::none;
+  }
+
+  // the watchdog, once a period while RUNNING: in the first period more than the timeout after the
+  // last reference (its arrival when stamped, else the period that saw it; or entering RUNNING)
+  // the mode becomes hold, until a reference arrives
+  void watch_references(uint32_t now_us, rigfw::BoardState before) {
+    if (machine_.state != rigfw::BoardState::running) return;
+    if (reference_arrived_ || before != rigfw::BoardState::running) {
+      last_reference_us_ = reference_arrived_ && arrival_stamped_ ? arrival_us_ : now_us;
+      reference_arrived_ = false;
+      tel_.reference_timed_out = false;
+      return;
+    }
+    if (config_.reference_timeout_us == 0 || tel_.reference_timed_out || now_us - last_reference_us_ <= config_.reference_timeout_us) return;
+    tel_.reference_timed_out = true;
+    ++tel_.reference_timeouts;
+    tel_.mode = rigfw::LegMode::hold;
   }
 
   // while not driving, the smoothing starts from where the hip is and the loops start clean
@@ -209,6 +263,11 @@ class App {
   bool primed_ = false;
   bool start_wanted_ = false;
   bool reset_wanted_ = false;
+  bool stop_wanted_ = false;
+  bool reference_arrived_ = false;
+  bool arrival_stamped_ = false; // reference_arrived_ at arrival_us_, not at the period that saw it
+  uint32_t arrival_us_ = 0;
+  uint32_t last_reference_us_ = 0;
   Telemetry<S> tel_;
 };
 

@@ -1,9 +1,13 @@
 // The hip/wheel board app built for the board's CPU as a test (firmware/CMakeLists.txt): App<float>
-// on a hal whose methods only touch volatile memory, so the linker must resolve everything the
+// and its leg bus end (its parameters, HipLink, LinkPort) on a hal whose methods only touch
+// volatile memory, so the linker must resolve everything the
 // portable code needs without a heap, exceptions or RTTI. A link check, not a board port: the Nano
 // 33 IoT's drivers (the hip's absolute encoder, the wheel's quadrature counter, two H-bridges)
 // would implement the same interfaces.
 #include "hip/hip_app.hpp"
+#include "hip/hip_link.hpp"
+#include "hip/hip_params.hpp"
+#include "rigfw/link_port.hpp"
 
 namespace {
 
@@ -13,8 +17,9 @@ volatile int32_t g_wheel_count;
 volatile bool g_enable[2];
 volatile bool g_reverse[2];
 volatile float g_duty[2];
-volatile float g_ref[2];
-volatile uint8_t g_mode;
+volatile uint8_t g_flash[768];
+volatile int g_bus_rx = -1;
+volatile char g_bus_tx;
 
 struct BoardClock final : righal::Clock {
   uint32_t now_us() override { return g_us; }
@@ -43,10 +48,32 @@ struct BoardWheelEncoder final : righal::WheelEncoder {
   }
 };
 
-// tick called through a pointer, so that it stays a function of its own in the image (the check
-// looks for it) rather than being inlined into main
-using Tick = bool (hip::App<float>::*)(hip::Io<float>&);
-Tick volatile g_tick = &hip::App<float>::tick;
+// the leg bus's UART (an RS-485 transceiver's driver enabled while it sends)
+struct BusSerial final : righal::Serial {
+  int read() override { return g_bus_rx; }
+  size_t write(const char* data, size_t size) override {
+    for (size_t k = 0; k < size; ++k) g_bus_tx = data[k];
+    return size;
+  }
+};
+// the parameter rows of the SAMD21's flash (rows of 256 bytes)
+struct BoardFlash final : righal::Flash {
+  uint32_t size() override { return sizeof(g_flash); }
+  uint32_t erase_unit() override { return 256; }
+  uint32_t write_unit() override { return 4; }
+  righal::FlashResult erase(uint32_t offset) override {
+    for (uint32_t k = 0; k < 256; ++k) g_flash[offset + k] = 0xFF;
+    return righal::FlashResult::ok;
+  }
+  righal::FlashResult write(uint32_t offset, const uint8_t* data, uint32_t n) override {
+    for (uint32_t k = 0; k < n; ++k) g_flash[offset + k] = g_flash[offset + k] & data[k];
+    return righal::FlashResult::ok;
+  }
+  righal::FlashResult read(uint32_t offset, uint8_t* data, uint32_t n) override {
+    for (uint32_t k = 0; k < n; ++k) data[k] = g_flash[offset + k];
+    return righal::FlashResult::ok;
+  }
+};
 
 } // namespace
 
@@ -56,15 +83,20 @@ int main() {
   static BoardHipEncoder hip_encoder;
   static BoardWheelEncoder wheel_encoder;
   static hip::Io<float> io{clock, hip_motor, wheel_motor, hip_encoder, wheel_encoder};
+  static BoardFlash flash;
+  static BusSerial bus;
+  // the board's parameters (the description's defaults on a new board), its app and its bus end
+  static hip::ParamStore params = hip::make_param_store(256, 512);
+  (void)params.load(flash);
   static hip::Config<float> config;
+  hip::apply_params(params, config);
   static hip::App<float> app(config);
+  static hip::HipLink<float> bus_link(app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
+  static rigfw::LinkPort port(hip::link_address(params), static_cast<uint16_t>(g_hip_counts | 1u));
+  port.start(bus, rigfw::main_board_address);
   for (;;) {
-    rigfw::HipReference<float> ref;
-    ref.mode = static_cast<rigfw::LegMode>(g_mode);
-    ref.hip_rad = g_ref[0];
-    ref.wheel_rad_s = g_ref[1];
-    app.set_reference(ref);
-    if ((app.*g_tick)(io)) g_ref[0] = app.state_message(0).hip_rad;
+    port.poll(bus, bus_link);
+    app.tick(io);
     g_us = g_us + 1000u;
   }
 }

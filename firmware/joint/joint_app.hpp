@@ -90,6 +90,14 @@ class App {
   void set_reference(S theta_rad, S omega_rad_s) {
     hold_at(theta_rad, omega_rad_s);
     reference_arrived_ = true;
+    arrival_stamped_ = false;
+  }
+  //! The same, taken off the bus at clock reading `arrived_us`: the watchdog counts from then
+  //! rather than from the next control period.
+  void set_reference(S theta_rad, S omega_rad_s, uint32_t arrived_us) {
+    set_reference(theta_rad, omega_rad_s);
+    arrival_stamped_ = true;
+    arrival_us_ = arrived_us;
   }
 
   //! A command from the bus (start, stop, reset), as the same line on the serial console.
@@ -189,12 +197,13 @@ class App {
   }
 
   // the watchdog, once a period while RUNNING: it fires in the first period more than the timeout
-  // after the last reference (so within the timeout plus one period)
+  // after the last reference (so within the timeout plus one period of its arrival when stamped,
+  // of the period that saw it otherwise)
   void watch_references(Io<S>& io) {
     const uint32_t now_us = io.clock.now_us();
     if (reference_arrived_) {
       reference_arrived_ = false;
-      last_reference_us_ = now_us;
+      last_reference_us_ = arrival_stamped_ ? arrival_us_ : now_us;
       tel_.reference_timed_out = false;
       return;
     }
@@ -228,6 +237,7 @@ class App {
       tel_.integral_rad_s = law_state_.x[0];
       hold_at(tel_.theta_j_rad, S(0));
       reference_arrived_ = true; // the watchdog counts from here
+      arrival_stamped_ = false;
       tel_.reference_timed_out = false;
     } else {
       motor_off(io);
@@ -246,6 +256,8 @@ class App {
   rigfw::AbsoluteAngleState motor_angle_;
   bool have_rate_ = false;
   bool reference_arrived_ = false;
+  bool arrival_stamped_ = false; // reference_arrived_ at arrival_us_, not at the period that saw it
+  uint32_t arrival_us_ = 0;
   uint32_t last_reference_us_ = 0;
   rigfw::PeriodTimer timer_;
   Telemetry<S> tel_;

@@ -1,21 +1,17 @@
 #pragma once
 // The joint board on its leg bus (paper sections 2.2-2.3): what it does with each request the
 // link's answering end admits (rigfw/link_endpoint.hpp), over the app, its parameters and its
-// flash.
-//   ping                 pong, the payload echoed
-//   keep_alive           nothing but the answer
+// flash. Ping, keep-alive, identity_get and the parameters as every leg board
+// (rigfw/leg_board_link.hpp: set and save refused in READY and RUNNING; a set takes effect at once);
+// then its own:
 //   joint_reference      mode run: follow it; mode hold: hold where the last reference put it;
 //                        either starts an IDLE joint (the main board sequences its joints), which
 //                        enters RUNNING holding where it is and follows the next reference. Mode
 //                        low_power changes nothing yet. Answered with the joint's state (the poll
 //                        of the leg's schedule: reference out, state back); a reference for
 //                        another joint than this board's identity is refused (bad_payload)
-//   emergency_stop       EMERGENCY, latched until a reset;  reset: IDLE, the fault cleared
-//   param_*              the store (rigfw/param_service.hpp); set and save only while the joint
-//                        is not READY or RUNNING (refused_in_state: a flash write stalls the CPU
-//                        for milliseconds, and gains change only at rest); a set takes effect at
-//                        once
-//   identity_get         identity: leg, joint, firmware version, schema hash
+//   emergency_stop       EMERGENCY, the motor off at once, latched until a reset
+//   reset                IDLE, the fault cleared
 //   identity_set         leg 0-3, joint 1-2, saved to flash at once; the board answers at its new
 //                        address after its next reset
 //   encoder_calibrate    the encoders' present readings become their zeros (not while running);
@@ -26,11 +22,10 @@
 #include "joint/joint_app.hpp"
 #include "joint/joint_params.hpp"
 #include "rigfw/bus_address.hpp"
+#include "rigfw/leg_board_link.hpp"
 #include "rigfw/leg_message_codec.hpp"
 #include "rigfw/link_endpoint.hpp"
 #include "rigfw/ota_image.hpp"
-#include "rigfw/param_messages.hpp"
-#include "rigfw/param_service.hpp"
 
 namespace joint {
 
@@ -48,60 +43,31 @@ class JointLink final : public rigfw::LinkHandler {
 
   rigfw::LinkAnswer handle(rigfw::MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) override {
     using rigfw::MessageId;
-    using rigfw::BoardEvent;
     rigfw::LinkAnswer a;
+    switch (rigfw::answer_leg_board(id, payload, len, repeat, reply, app_.state(), identity(), params_, flash_, a)) {
+      case rigfw::LegBoardAnswer::params_set: reconfigure(); return a;
+      case rigfw::LegBoardAnswer::answered: return a;
+      case rigfw::LegBoardAnswer::not_common: break;
+    }
     switch (id) {
-      case MessageId::ping:
-        for (uint8_t k = 0; k < len; ++k) reply[k] = payload[k];
-        return data(MessageId::pong, len);
-      case MessageId::keep_alive: return a;
       case MessageId::joint_reference: return reference(payload, len, repeat, reply);
-      case MessageId::emergency_stop: app_.command(io_, BoardEvent::stop); return a;
+      case MessageId::emergency_stop: app_.command(io_, rigfw::BoardEvent::stop); return a;
       case MessageId::reset:
-        if (!repeat) app_.command(io_, BoardEvent::reset);
+        if (!repeat) app_.command(io_, rigfw::BoardEvent::reset);
         return a;
-      case MessageId::identity_get: return data(MessageId::identity, static_cast<uint8_t>(rigfw::put_identity(reply, identity())));
       case MessageId::identity_set: return set_identity(payload, repeat);
       case MessageId::encoder_calibrate: return calibrate(payload[0], repeat, reply);
-      default: break;
+      default: return rigfw::link_refusal(rigfw::Fault::not_supported, 0);
     }
-    if (!rigfw::is_param_message(id)) return refuse(rigfw::Fault::not_supported, 0);
-    const bool changes = id == MessageId::param_set || id == MessageId::param_save;
-    if (changes && running()) return refuse(rigfw::Fault::refused_in_state, static_cast<uint8_t>(app_.state()));
-    a = rigfw::answer_param(params_, flash_, id, payload, repeat, reply);
-    if (id == MessageId::param_set && a.fault == rigfw::Fault::none) reconfigure();
-    return a;
   }
 
   [[nodiscard]] rigfw::Identity identity() const {
-    rigfw::Identity id;
-    id.leg = static_cast<uint8_t>(param(params_, Param::leg));
-    id.joint = static_cast<uint8_t>(param(params_, Param::joint));
-    id.major = version_byte(firmware_.major);
-    id.minor = version_byte(firmware_.minor);
-    id.patch = version_byte(firmware_.patch);
-    id.schema_hash = rigfw::schema_hash;
-    return id;
+    return rigfw::make_identity(static_cast<uint8_t>(param(params_, Param::leg)), static_cast<uint8_t>(param(params_, Param::joint)),
+                                firmware_);
   }
 
  private:
-  static rigfw::LinkAnswer data(rigfw::MessageId id, uint8_t len) {
-    rigfw::LinkAnswer a;
-    a.reply_id = id;
-    a.reply_len = len;
-    return a;
-  }
-  static rigfw::LinkAnswer refuse(rigfw::Fault f, uint8_t detail) {
-    rigfw::LinkAnswer a;
-    a.fault = f;
-    a.detail = detail;
-    return a;
-  }
-  static uint8_t version_byte(uint16_t v) { return v > 255 ? uint8_t{255} : static_cast<uint8_t>(v); }
-
-  [[nodiscard]] bool running() const {
-    return app_.state() == rigfw::BoardState::ready || app_.state() == rigfw::BoardState::running;
-  }
+  [[nodiscard]] bool running() const { return rigfw::board_active(app_.state()); }
 
   // the app takes the parameters' values (it is not running: a set is refused then)
   void reconfigure() {
@@ -113,42 +79,42 @@ class JointLink final : public rigfw::LinkHandler {
   rigfw::LinkAnswer reference(const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) {
     rigfw::JointReference<S> r;
     const rigfw::Identity me = identity();
-    if (!rigfw::decode(payload, len, r) || r.to.leg != me.leg || r.to.joint != me.joint) return refuse(rigfw::Fault::bad_payload, 0);
+    if (!rigfw::decode(payload, len, r) || r.to.leg != me.leg || r.to.joint != me.joint) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
     if (!repeat && r.mode != rigfw::LegMode::low_power) {
       if (app_.state() == rigfw::BoardState::idle) app_.command(io_, rigfw::BoardEvent::start);
-      if (r.mode == rigfw::LegMode::run) app_.set_reference(r.theta_rad, r.omega_rad_s);
+      if (r.mode == rigfw::LegMode::run) app_.set_reference(r.theta_rad, r.omega_rad_s, io_.clock.now_us());
     }
     const rigfw::JointState<S> state = app_.state_message(me.leg, me.joint);
-    return data(rigfw::MessageId::joint_state, static_cast<uint8_t>(rigfw::encode(state, reply)));
+    return rigfw::link_data(rigfw::MessageId::joint_state, static_cast<uint8_t>(rigfw::encode(state, reply)));
   }
 
   rigfw::LinkAnswer set_identity(const uint8_t* payload, bool repeat) {
     if (repeat) return {};
     const uint8_t leg = payload[0], joint = payload[1];
-    if (leg >= rigfw::leg_bus_count || joint < 1 || joint >= rigfw::leg_board_count) return refuse(rigfw::Fault::bad_payload, 0);
-    if (running()) return refuse(rigfw::Fault::refused_in_state, static_cast<uint8_t>(app_.state()));
+    if (leg >= rigfw::leg_bus_count || joint < 1 || joint >= rigfw::leg_board_count) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
+    if (running()) return rigfw::link_refusal(rigfw::Fault::refused_in_state, static_cast<uint8_t>(app_.state()));
     (void)params_.assign(Param::leg, float(leg));
     (void)params_.assign(Param::joint, float(joint));
     const righal::FlashResult r = params_.save(flash_);
-    return r == righal::FlashResult::ok ? rigfw::LinkAnswer{} : refuse(rigfw::Fault::flash_failed, static_cast<uint8_t>(r));
+    return r == righal::FlashResult::ok ? rigfw::LinkAnswer{} : rigfw::link_refusal(rigfw::Fault::flash_failed, static_cast<uint8_t>(r));
   }
 
   rigfw::LinkAnswer calibrate(uint8_t which, bool repeat, uint8_t* reply) {
     const auto choice = static_cast<rigfw::EncoderChoice>(which);
     const bool link = choice == rigfw::EncoderChoice::link || choice == rigfw::EncoderChoice::both;
     const bool motor = choice == rigfw::EncoderChoice::motor || choice == rigfw::EncoderChoice::both;
-    if (!link && !motor) return refuse(rigfw::Fault::bad_payload, 0);
+    if (!link && !motor) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
     if (!repeat) {
-      if (running()) return refuse(rigfw::Fault::refused_in_state, static_cast<uint8_t>(app_.state()));
+      if (running()) return rigfw::link_refusal(rigfw::Fault::refused_in_state, static_cast<uint8_t>(app_.state()));
       uint32_t link_counts = 0, motor_counts = 0;
-      if (link && !io_.link_encoder.read(link_counts)) return refuse(rigfw::Fault::calibration_failed, 0);
-      if (motor && !io_.motor_encoder.read(motor_counts)) return refuse(rigfw::Fault::calibration_failed, 1);
+      if (link && !io_.link_encoder.read(link_counts)) return rigfw::link_refusal(rigfw::Fault::calibration_failed, 0);
+      if (motor && !io_.motor_encoder.read(motor_counts)) return rigfw::link_refusal(rigfw::Fault::calibration_failed, 1);
       if (link) (void)params_.assign(Param::link_zero_counts, float(link_counts));
       if (motor) (void)params_.assign(Param::motor_zero_counts, float(motor_counts));
       reconfigure();
     }
     const size_t n = rigfw::put_encoder_offsets(reply, param(params_, Param::link_zero_counts), param(params_, Param::motor_zero_counts));
-    return data(rigfw::MessageId::encoder_offsets, static_cast<uint8_t>(n));
+    return rigfw::link_data(rigfw::MessageId::encoder_offsets, static_cast<uint8_t>(n));
   }
 
   App<S>& app_;

@@ -8,16 +8,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <fstream>
-#include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "firmware/leg_bus_master.hpp"
 #include "joint/joint_link.hpp"
-#include "rigfw/frame_decoder.hpp"
 #include "rigfw/link_port.hpp"
-#include "rigfw/link_requester.hpp"
 #include "righost/emulated_samd21_flash.hpp"
 #include "righost/host_io.hpp"
 #include "righost/joint_host.hpp"
@@ -25,6 +20,8 @@
 using rigfw::Fault;
 using rigfw::LinkResult;
 using rigfw::MessageId;
+using leg_bus_test::Master;
+using leg_bus_test::set_bytes;
 
 namespace {
 
@@ -54,52 +51,6 @@ struct Board {
   }
 };
 
-// the main board's end of the leg bus to one joint
-struct Master {
-  rigfw::LinkRequester req;
-  std::vector<uint8_t> payload; // the last data reply's
-
-  explicit Master(uint8_t joint_address) : req(rigfw::main_board_address, joint_address, 40) {}
-
-  // sends `n` wire bytes to the board, lets it answer, and takes what it wrote
-  rigfw::LinkResponse exchange(Board& b, const uint8_t* wire, size_t n) {
-    b.bus.incoming.insert(b.bus.incoming.end(), wire, wire + n);
-    b.port.poll(b.bus, b.link);
-    rigfw::LinkResponse last;
-    rigfw::FrameDecoder d;
-    for (char c : b.bus.sent)
-      if (d.push(static_cast<uint8_t>(c)) == rigfw::FrameStatus::ok) {
-        last = req.receive(d.header(), d.payload());
-        if (last.payload != nullptr) payload.assign(last.payload, last.payload + last.len);
-      }
-    b.bus.sent.clear();
-    return last;
-  }
-  void greet(Board& b) {
-    uint8_t wire[rigfw::max_wire_bytes];
-    REQUIRE(exchange(b, wire, req.hello(wire)).result == LinkResult::greeted);
-  }
-  rigfw::LinkResponse ask(Board& b, MessageId id, const std::vector<uint8_t>& p = {}, bool ack = true) {
-    uint8_t wire[rigfw::max_wire_bytes];
-    return exchange(b, wire, req.request(id, p.data(), static_cast<uint8_t>(p.size()), ack, wire));
-  }
-};
-
-std::vector<uint8_t> index_bytes(uint16_t i) { return {static_cast<uint8_t>(i), static_cast<uint8_t>(i >> 8)}; }
-std::vector<uint8_t> set_bytes(uint16_t i, float v) {
-  std::vector<uint8_t> p = index_bytes(i);
-  const uint32_t b = rigfw::float_bits(v);
-  for (int k = 0; k < 4; ++k) p.push_back(static_cast<uint8_t>(b >> (8 * k)));
-  return p;
-}
-float value_of(const std::vector<uint8_t>& param_value) { return rigfw::bits_float(rigfw::detail::get_u32(param_value.data() + 3)); }
-
-nlohmann::json description() {
-  std::ifstream in(std::string(RIG_SOURCE_SHARE) + "/joint-params.json");
-  REQUIRE(in);
-  return nlohmann::json::parse(in);
-}
-
 std::vector<uint8_t> reference(uint8_t leg, uint8_t joint, rigfw::LegMode mode, float theta) {
   std::vector<uint8_t> p(rigfw::reference_message_bytes);
   rigfw::encode(rigfw::JointReference<float>{{leg, joint}, mode, theta, 0.0f}, p.data());
@@ -122,24 +73,7 @@ TEST_CASE("joint link: the parameters are share/rig/joint-params.json's, listed,
   CHECK(b.source == rigfw::ParamSource::defaults);
   Master m(b.port.endpoint().address());
   m.greet(b);
-  const nlohmann::json d = description();
-  CHECK(d.at("layout").get<int>() == joint::param_layout.layout);
-  const auto& list = d.at("parameters");
-  REQUIRE(list.size() == joint::param_count);
-  for (uint16_t i = 0; i < list.size(); ++i) {
-    CAPTURE(i);
-    REQUIRE(m.ask(b, MessageId::param_list, index_bytes(i)).result == LinkResult::done);
-    REQUIRE(m.payload.size() >= 5);
-    CHECK(rigfw::detail::get_u16(m.payload.data() + 2) == joint::param_count);
-    CHECK(std::string(m.payload.begin() + 5, m.payload.end()) == list[i].at("name").get<std::string>());
-    const bool read_only = list[i].value("access", "read_write") == "read_only";
-    CHECK(m.payload[4] == (read_only ? rigfw::param_type_read_only : rigfw::param_type_f32));
-    REQUIRE(m.ask(b, MessageId::param_get, index_bytes(i)).result == LinkResult::done);
-    CHECK(value_of(m.payload) == doctest::Approx(list[i].at("default").get<double>()).epsilon(1e-7));
-  }
-  const auto past = m.ask(b, MessageId::param_get, index_bytes(joint::param_count));
-  CHECK(past.result == LinkResult::refused);
-  CHECK(past.fault == Fault::unknown_parameter);
+  leg_bus_test::check_description(m, b, leg_bus_test::description("joint"), joint::param_layout.layout, joint::param_count);
   // the firmware's own period is the one the description reports
   CHECK(joint::param(b.params, joint::Param::control_period_us) == float(b.app.config().period_us));
 }
@@ -235,11 +169,17 @@ TEST_CASE("joint link: the watchdog's timeout is its parameter") {
     run_for(b, 10);
   }
   CHECK_FALSE(b.app.telemetry().reference_timed_out);
-  run_for(b, 90);
-  CHECK_FALSE(b.app.telemetry().reference_timed_out);
-  run_for(b, 15);
-  CHECK(b.app.telemetry().reference_timed_out);
+  // from the last reference's arrival, 10 ms before the wait began: past the timeout, within one
+  // 5 ms control period more
+  uint32_t waited = 0;
+  while (!b.app.telemetry().reference_timed_out && waited < 1000) {
+    run_for(b, 1);
+    ++waited;
+  }
+  CHECK(waited + 10 > 100);
+  CHECK(waited + 10 <= 100 + 5);
   CHECK(b.app.telemetry().reference_timeouts == 1);
+  CHECK(b.app.telemetry().theta_ref_rad == doctest::Approx(b.app.telemetry().theta_j_rad)); // the hold: where it is
 }
 
 TEST_CASE("joint link: identity, set once and kept, moves the board to its new address") {
