@@ -1,8 +1,10 @@
 #pragma once
 // The answering end of a link (doc/design.md, Sessions and retries): a joint or hip board on its
 // leg bus, the main board on the host's link. A good frame in (from rigfw/frame_decoder.hpp), at
-// most one frame out. It keeps the session of the one peer that greeted it last and that peer's
-// seq window (rigfw/seq_window.hpp), checks every request against the schema's table
+// most one frame out. It keeps, for each of up to max_link_peers peers that greeted it (on a leg
+// bus: the main board, and the host through the main board's routing), that peer's session and
+// seq window (rigfw/seq_window.hpp); a HELLO from a further peer takes the place of the one that
+// greeted longest ago. It checks every request against the schema's table
 // (rigfw/message_ids.hpp), hands what it admits to the board's handler once, and answers:
 //   HELLO            with its own HELLO (or NACK wrong_schema): the session opens
 //   a query          with the handler's data reply (pong, param_value, identity, ...)
@@ -59,6 +61,9 @@ struct LinkReceipt {
   size_t reply_bytes = 0; //!< wire bytes written to `out` (0: send nothing)
 };
 
+//! The peers an answering end keeps a session with at once.
+inline constexpr size_t max_link_peers = 2;
+
 class LinkEndpoint {
  public:
   //! The end at address `self`, starting with `session` (fresh at each start: never 0, and not
@@ -69,7 +74,8 @@ class LinkEndpoint {
   size_t hello(uint8_t peer, uint8_t* out) {
     Hello h;
     h.session = session_;
-    h.peer_session = window_.is_open() ? window_.session() : 0;
+    const Peer* known = find(peer);
+    h.peer_session = known != nullptr && known->window.is_open() ? known->window.session() : 0;
     h.next_seq = seq_;
     uint8_t p[hello_bytes];
     put_hello(h, p);
@@ -92,7 +98,9 @@ class LinkEndpoint {
       Hello theirs;
       get_hello(payload, h.len, theirs);
       if (!same_schema(theirs)) return refuse(h, Fault::wrong_schema, 0, broadcast, out);
-      window_.open(h.session, theirs.next_seq);
+      Peer& p = place_for(h.src);
+      p.window.open(h.session, theirs.next_seq);
+      p.greeted = ++greetings_;
       peer_ = h.src;
       r.event = LinkEvent::greeted;
       if (!broadcast) r.reply_bytes = hello(h.src, out);
@@ -107,18 +115,20 @@ class LinkEndpoint {
     if (stop) stopped = handler.handle(id, payload, h.len, false, reply);
 
     Fault why = Fault::none;
-    Admission a = h.src == peer_ || !window_.is_open() ? window_.admit(h.session, h.seq, why) : refused(why, Fault::no_session);
+    Peer* sender = find(h.src);
+    Admission a = sender != nullptr ? sender->window.admit(h.session, h.seq, why) : refused(why, Fault::no_session);
     if (a == Admission::refuse) return refuse(h, why, 0, broadcast, out);
+    SeqWindow& window = sender->window;
 
     // a repeat of a refused request (or of one from before the HELLO) is refused again with the
     // fault it had (the window keeps no detail: 0), without the handler
-    if (a == Admission::repeat && window_.reply(h.seq) != Fault::none) {
+    if (a == Admission::repeat && window.reply(h.seq) != Fault::none) {
       r.event = LinkEvent::repeated;
-      if (!broadcast) r.reply_bytes = reply_to(h, MessageId::nack, window_.reply(h.seq), 0, out);
+      if (!broadcast) r.reply_bytes = reply_to(h, MessageId::nack, window.reply(h.seq), 0, out);
       return r;
     }
     const LinkAnswer answer = stop ? stopped : handler.handle(id, payload, h.len, a == Admission::repeat, reply);
-    if (a == Admission::execute) window_.record(h.seq, answer.fault);
+    if (a == Admission::execute) window.record(h.seq, answer.fault);
     r.event = a == Admission::execute ? LinkEvent::executed : LinkEvent::repeated;
     if (broadcast) return r;
     if (answer.fault != Fault::none) {
@@ -133,10 +143,50 @@ class LinkEndpoint {
 
   [[nodiscard]] uint16_t session() const { return session_; }
   [[nodiscard]] uint8_t address() const { return self_; }
-  [[nodiscard]] bool has_session() const { return window_.is_open(); }
+  //! True when some peer has greeted this end since it started.
+  [[nodiscard]] bool has_session() const {
+    for (const Peer& p : peers_)
+      if (p.window.is_open()) return true;
+    return false;
+  }
+  //! True when `address` has greeted this end and is still one of its peers.
+  [[nodiscard]] bool has_session_with(uint8_t address) const { return find(address) != nullptr; }
+  //! The peer that greeted last.
   [[nodiscard]] uint8_t peer() const { return peer_; }
 
  private:
+  struct Peer {
+    uint8_t address = 0;
+    uint32_t greeted = 0; //!< the count of greetings when it last greeted (0: never)
+    SeqWindow window;
+  };
+
+  [[nodiscard]] const Peer* find(uint8_t address) const {
+    for (const Peer& p : peers_)
+      if (p.greeted != 0 && p.address == address) return &p;
+    return nullptr;
+  }
+  Peer* find(uint8_t address) {
+    for (Peer& p : peers_)
+      if (p.greeted != 0 && p.address == address) return &p;
+    return nullptr;
+  }
+  // the peer's own place, else a free one, else the place of the one that greeted longest ago
+  Peer& place_for(uint8_t address) {
+    if (Peer* known = find(address)) return *known;
+    Peer* oldest = &peers_[0];
+    for (Peer& p : peers_) {
+      if (p.greeted == 0) {
+        oldest = &p;
+        break;
+      }
+      if (p.greeted < oldest->greeted) oldest = &p;
+    }
+    *oldest = Peer{};
+    oldest->address = address;
+    return *oldest;
+  }
+
   static Admission refused(Fault& fault, Fault why) {
     fault = why;
     return Admission::refuse;
@@ -173,7 +223,8 @@ class LinkEndpoint {
   uint16_t session_;
   uint16_t seq_ = 0;
   uint8_t peer_ = 0;
-  SeqWindow window_;
+  uint32_t greetings_ = 0;
+  Peer peers_[max_link_peers];
 };
 
 } // namespace rigfw

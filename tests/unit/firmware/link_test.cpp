@@ -214,6 +214,34 @@ TEST_CASE("link endpoint: the schema's checks, data replies by seq, ACKs only wh
   CHECK(handler.last_value == 8);
 }
 
+TEST_CASE("link endpoint: two peers at once (the main board and the host through it), each its own session and seqs") {
+  rigfw::LinkEndpoint board(board_address, 7);
+  CountingHandler handler;
+  const auto from = [](Decoded f, uint8_t src) {
+    f.h.src = src;
+    return f;
+  };
+  constexpr uint8_t main = rigfw::main_board_address, host = rigfw::host_address, third = rigfw::bus_address(0, 2);
+  CHECK(send(board, handler, from(frame(MessageId::hello, hello_payload(0x50, 100), 0x50, 99), main)).receipt.event == LinkEvent::greeted);
+  CHECK(send(board, handler, from(frame(MessageId::hello, hello_payload(0x60, 0), 0x60, 0), host)).receipt.event == LinkEvent::greeted);
+  CHECK(board.has_session_with(main));
+  CHECK(board.has_session_with(host));
+  // the same seq from each: both new, each executed once; each one's repeat answered, not executed
+  CHECK(send(board, handler, from(frame(MessageId::param_set, set_payload(1, 1), 0x50, 100), main)).receipt.event == LinkEvent::executed);
+  CHECK(send(board, handler, from(frame(MessageId::param_set, set_payload(1, 2), 0x60, 100), host)).receipt.event == LinkEvent::executed);
+  CHECK(send(board, handler, from(frame(MessageId::param_set, set_payload(1, 1), 0x50, 100), main)).receipt.event == LinkEvent::repeated);
+  CHECK(send(board, handler, from(frame(MessageId::param_set, set_payload(1, 2), 0x60, 100), host)).receipt.event == LinkEvent::repeated);
+  CHECK(handler.handled - handler.repeats == 2);
+  // one peer's session is not the other's
+  CHECK(reply_of(send(board, handler, from(frame(MessageId::ping, {}, 0x50, 101), host))).fault == Fault::stale_session);
+  // a third peer takes the place of the one that greeted longest ago (the main board here)
+  CHECK(send(board, handler, from(frame(MessageId::hello, hello_payload(0x70, 0), 0x70, 0), third)).receipt.event == LinkEvent::greeted);
+  CHECK_FALSE(board.has_session_with(main));
+  CHECK(board.has_session_with(host));
+  CHECK(reply_of(send(board, handler, from(frame(MessageId::ping, {}, 0x50, 102), main))).fault == Fault::no_session);
+  CHECK(send(board, handler, from(frame(MessageId::ping, {}, 0x60, 101), host)).reply.h.msg_id == static_cast<uint8_t>(MessageId::pong));
+}
+
 TEST_CASE("link endpoint: a broadcast is executed and never answered; the emergency stop whatever its session") {
   rigfw::LinkEndpoint board(board_address, 7);
   CountingHandler handler;
