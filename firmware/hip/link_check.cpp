@@ -93,7 +93,6 @@ int main() {
   static hip::App<float> app(config);
   static hip::HipLink<float> bus_link(app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
   static rigfw::LinkPort port(hip::link_address(params), static_cast<uint16_t>(g_hip_counts | 1u));
-  port.start(bus, rigfw::main_board_address);
   for (;;) {
     port.poll(bus, bus_link);
     app.tick(io);

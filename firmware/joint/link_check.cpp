@@ -99,7 +99,6 @@ int main() {
   static joint::App<float> app(config);
   static joint::JointLink<float> bus_link(app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
   static rigfw::LinkPort port(joint::link_address(params), static_cast<uint16_t>(g_counts[0] | 1u));
-  port.start(bus, rigfw::main_board_address);
   for (;;) {
     port.poll(bus, bus_link);
     app.tick(io);

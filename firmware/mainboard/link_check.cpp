@@ -2,13 +2,14 @@
 // leg states from volatile memory and writing its references there, so the linker must resolve
 // everything the portable code needs without a heap, exceptions or RTTI. A link check, not a board
 // port: the Teensy 4.1's four leg buses would carry the same messages (rigfw/leg_messages.hpp).
-// The link's two ends are in the image too: the answering end on the host's link (bytes from
-// volatile memory through a frame decoder; a ping echoed, the emergency stop and reset applied to
-// the app) and the asking end of leg 0's bus, whose joint 1 it greets and pings.
+// The links are in the image too: the answering end on the host's link (bytes from volatile
+// memory through a frame decoder; a ping echoed, the emergency stop and reset applied to the app)
+// and the masters of the four leg buses (mainboard/leg_bus_master.hpp), which carry the app's
+// references out and its legs' states back.
+#include "mainboard/leg_bus_master.hpp"
 #include "mainboard/mainboard_app.hpp"
 #include "rigfw/frame_decoder.hpp"
 #include "rigfw/link_endpoint.hpp"
-#include "rigfw/link_requester.hpp"
 
 namespace {
 
@@ -30,8 +31,20 @@ Tick volatile g_tick = &mainboard::App<float>::tick;
 
 volatile int g_host_rx = -1;
 volatile uint8_t g_host_tx;
-volatile int g_leg_rx = -1;
-volatile uint8_t g_leg_tx;
+volatile int g_leg_rx[4] = {-1, -1, -1, -1};
+volatile uint8_t g_leg_tx[4];
+volatile uint32_t g_us;
+
+// leg bus l's UART (an RS-485 transceiver's driver enabled while it sends)
+struct LegLine final : righal::Serial {
+  explicit LegLine(int l) : leg(l) {}
+  int leg;
+  int read() override { return g_leg_rx[leg]; }
+  size_t write(const char* data, size_t size) override {
+    for (size_t k = 0; k < size; ++k) g_leg_tx[leg] = static_cast<uint8_t>(data[k]);
+    return size;
+  }
+};
 
 void transmit(volatile uint8_t& port, const uint8_t* bytes, size_t n) {
   for (size_t k = 0; k < n; ++k) port = bytes[k];
@@ -72,20 +85,25 @@ int main() {
   else app.start_twist({0.3f, 0.0f, 0.1f});
   static HostLink host_handler(app);
   static rigfw::LinkEndpoint host_link(rigfw::main_board_address, 1);
-  static rigfw::FrameDecoder host_rx, leg_rx;
-  static rigfw::LinkRequester leg0(rigfw::main_board_address, rigfw::leg_board_address(0, 1), 1);
+  static rigfw::FrameDecoder host_rx;
+  static LegLine lines[4] = {LegLine(0), LegLine(1), LegLine(2), LegLine(3)};
+  static mainboard::LegBusMaster<float> buses[4] = {{0, {}, 1}, {1, {}, 1}, {2, {}, 1}, {3, {}, 1}};
   static uint8_t wire[rigfw::max_wire_bytes];
-  static uint8_t stamp[4];
-  transmit(g_leg_tx, wire, leg0.hello(wire));
+  static uint32_t last_tick_us = 0;
   for (;;) {
     for (int c = g_host_rx; c >= 0; c = g_host_rx)
-      if (host_rx.push(static_cast<uint8_t>(c)) == rigfw::FrameStatus::ok)
-        transmit(g_host_tx, wire, host_link.receive(host_rx.header(), host_rx.payload(), host_handler, wire).reply_bytes);
-    for (int c = g_leg_rx; c >= 0; c = g_leg_rx)
-      if (leg_rx.push(static_cast<uint8_t>(c)) == rigfw::FrameStatus::ok &&
-          leg0.receive(leg_rx.header(), leg_rx.payload()).result == rigfw::LinkResult::greeted)
-        transmit(g_leg_tx, wire, leg0.request(rigfw::MessageId::ping, stamp, 4, true, wire));
+      if (host_rx.push(static_cast<uint8_t>(c)) == rigfw::FrameStatus::ok) {
+        const rigfw::LinkReceipt r = host_link.receive(host_rx.header(), host_rx.payload(), host_handler, wire);
+        transmit(g_host_tx, wire, r.reply_bytes);
+        if (host_rx.header().msg_id == static_cast<uint8_t>(rigfw::MessageId::emergency_stop))
+          for (auto& b : buses) b.emergency_stop();
+      }
+    for (int l = 0; l < 4; ++l) buses[l].poll(g_us, lines[l]);
+    // the app's tick every 40 ms: the legs' states in, the references out to the buses
+    if (g_us - last_tick_us < 40000u) continue;
+    last_tick_us = g_us;
     for (int l = 0; l < 4; ++l) {
+      legs[l] = buses[l].states();
       legs[l].hip.hip_rad = g_hip_rad[l];
       legs[l].hip.wheel_rad_s = g_wheel_rad_s[l];
       legs[l].joint[0].fault = static_cast<rigfw::LegFault>(g_fault[l]);
@@ -94,6 +112,7 @@ int main() {
     const rigfw::PlanarPose<float> pose{g_pose[0], g_pose[1], g_pose[2]};
     (app.*g_tick)(legs, g_pose_given ? &pose : nullptr, refs);
     for (int l = 0; l < 4; ++l) {
+      buses[l].set_references(refs[l]);
       g_hip_ref[l] = refs[l].hip.hip_rad;
       g_wheel_ref[l] = refs[l].hip.wheel_rad_s;
       for (int j = 0; j < 2; ++j) g_joint_ref[l][j] = refs[l].joint[j].theta_rad;

@@ -27,7 +27,9 @@ class LinkPort {
   //! The end at address `self`, with this start's `session` (rigfw/link_endpoint.hpp).
   LinkPort(uint8_t self, uint16_t session) : endpoint_(self, session) {}
 
-  //! The board's HELLO to `peer`, sent once at start.
+  //! The board's HELLO to `peer`, sent once at start, on a line of its own (the main board's USB
+  //! link to the host). Never on a half-duplex bus: there only the master speaks first, and a
+  //! restarted board's NACK no_session tells the master to greet it again.
   void start(righal::Serial& line, uint8_t peer) {
     uint8_t wire[max_wire_bytes];
     send(line, wire, endpoint_.hello(peer, wire));
