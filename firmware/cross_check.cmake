@@ -51,11 +51,12 @@ foreach(app IN LISTS apps)
       message(FATAL_ERROR "the ${app} image for ${CPU} references '${f}' (${line}): board code must not need a heap, exceptions or RTTI")
     endif()
   endforeach()
-  # the app's own code is in the image, not only the runtime's (a member of App<float>: tick may be
-  # inlined into main)
+  # the app's own code is in the image, not only the runtime's: a member of App<float>, or the
+  # vtable of a board class (its bus handler), as -Os may inline the app's every member into main
   string(REGEX MATCH "\n[0-9a-f]+ [TWt] [a-z]+::App<float>::[a-z_]+\\([^\n]*\n" member "\n${symbols}")
-  if(NOT member)
-    message(FATAL_ERROR "the ${app} image for ${CPU} holds no member of App<float>: the link check linked no app")
+  string(REGEX MATCH "\n[0-9a-f]+ [VRDWdr] vtable for [a-z]+::[A-Za-z]+<float>\n" handler "\n${symbols}")
+  if(NOT member AND NOT handler)
+    message(FATAL_ERROR "the ${app} image for ${CPU} holds no member of App<float> and no board class's vtable: the link check linked no app")
   endif()
 endforeach()
 string(REPLACE ";" ", " app_names "${apps}")

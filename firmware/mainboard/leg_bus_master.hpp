@@ -10,6 +10,11 @@
 // request given up, never retried (the next cycle carries a newer reference). An emergency stop
 // goes out as one broadcast to every board of the bus in the first moment the bus is free (at once
 // when idle, else when the slot under way ends), before any further poll.
+// Routing: a frame the host sent to a board of this bus (or to all of them) is relayed as it came,
+// in a slot of its own: in the idle time after the cycle's polls when its slot fits before the
+// next cycle, else after the next cycle's polls. The board answers the host (its second peer,
+// rigfw/link_endpoint.hpp), and the master hands that answer back for the host's line. One routed
+// frame waits at a time; a second is refused (the host's retry comes), and counted.
 // Units: the clock in microseconds (wrap-safe differences).
 #include <stddef.h>
 #include <stdint.h>
@@ -47,6 +52,10 @@ struct LegBusCounts {
   uint32_t restarts = 0;    //!< boards seen restarting (greeted again)
   uint32_t estops = 0;      //!< emergency stop broadcasts sent
   uint32_t bad_frames = 0;  //!< frames the decoder refused
+  uint32_t routed = 0;      //!< host frames relayed
+  uint32_t routed_answers = 0; //!< answers relayed back to the host
+  uint32_t route_refused = 0;  //!< host frames refused while another waited
+  uint32_t routed_timeouts = 0; //!< relayed requests whose answer did not come by the deadline
 };
 
 template <class S>
@@ -74,6 +83,27 @@ class LegBusMaster {
   //! Every board of this bus stops, as soon as the bus is free.
   void emergency_stop() { stop_wanted_ = true; }
 
+  //! A frame from the host for a board of this bus (or a broadcast to them), relayed in a slot of
+  //! its own. False, and nothing kept, while another waits.
+  bool route(const rigfw::FrameHeader& h, const uint8_t* payload) {
+    if (routed_waiting_) {
+      ++counts_.route_refused;
+      return false;
+    }
+    routed_ = h;
+    for (uint8_t k = 0; k < h.len; ++k) routed_payload_[k] = payload[k];
+    routed_waiting_ = true;
+    return true;
+  }
+
+  //! The wire bytes of the answer a relayed frame got, for the host's line (room for
+  //! max_wire_bytes); 0 when none waits.
+  size_t take_routed_answer(uint8_t* out) {
+    if (!answer_waiting_) return 0;
+    answer_waiting_ = false;
+    return rigfw::encode_frame(answer_, answer_payload_, out);
+  }
+
   //! Call from the main loop, often: takes what the line received and runs the schedule at clock
   //! reading `now_us`.
   void poll(uint32_t now_us, righal::Serial& line) {
@@ -85,6 +115,11 @@ class LegBusMaster {
       return;
     }
     if (!in_cycle_) {
+      // a relayed frame in the idle time, when its slot ends before the next cycle
+      if (routed_waiting_ && started_ && static_cast<int32_t>(cycle_start_us_ - (now_us + routed_slot_us())) >= 0) {
+        start_routed_slot(now_us, line);
+        return;
+      }
       if (started_ && static_cast<int32_t>(now_us - cycle_start_us_) < 0) return;
       // the cycle's time has come (a late one starts now, and the schedule from it)
       if (started_ && static_cast<int32_t>(now_us - cycle_start_us_) >= static_cast<int32_t>(config_.cycle_us)) {
@@ -95,6 +130,10 @@ class LegBusMaster {
       started_ = in_cycle_ = true;
       next_board_ = 0;
       ++counts_.cycles;
+    }
+    if (next_board_ == boards && routed_waiting_) {
+      start_routed_slot(now_us, line);
+      return;
     }
     if (next_board_ == boards) {
       in_cycle_ = false;
@@ -137,6 +176,26 @@ class LegBusMaster {
     deadline_us_ = now_us + wire_time_us(n + frame_wire_bytes(answer_len)) + config_.turnaround_us;
   }
 
+  // a relayed frame's slot at most: the frame, the largest answer, the turnaround
+  [[nodiscard]] uint32_t routed_slot_us() const {
+    return wire_time_us(frame_wire_bytes(routed_.len) + rigfw::max_wire_bytes) + config_.turnaround_us;
+  }
+
+  void start_routed_slot(uint32_t now_us, righal::Serial& line) {
+    uint8_t wire[rigfw::max_wire_bytes];
+    const size_t n = rigfw::encode_frame(routed_, routed_payload_, wire);
+    (void)line.write(reinterpret_cast<const char*>(wire), n);
+    routed_waiting_ = false;
+    ++counts_.routed;
+    // a broadcast has no answer: the slot ends with its bytes
+    const bool broadcast = rigfw::node_of(routed_.dst) == rigfw::every;
+    slot_board_ = broadcast ? boards : routed_slot;
+    routed_from_ = routed_.dst;
+    slot_busy_ = true;
+    answered_ = false;
+    deadline_us_ = now_us + (broadcast ? wire_time_us(n) : routed_slot_us());
+  }
+
   void send_stop(uint32_t now_us, righal::Serial& line) {
     const rigfw::FrameHeader h{rigfw::wire_version, 0, req_[0].session(), stop_seq_++, rigfw::bus_address(rigfw::bus_of(rigfw::leg_board_address(leg_, 0)), rigfw::every),
                                rigfw::main_board_address, static_cast<uint8_t>(rigfw::MessageId::emergency_stop), 0};
@@ -157,6 +216,7 @@ class LegBusMaster {
       ++counts_.timeouts;
       req_[slot_board_].give_up();
     }
+    if (!answered_ && slot_board_ == routed_slot) ++counts_.routed_timeouts;
     slot_busy_ = false;
   }
 
@@ -175,6 +235,15 @@ class LegBusMaster {
   // an answer: the board whose address sent it
   void take(const rigfw::FrameHeader& h, const uint8_t* payload, uint32_t now_us) {
     if (rigfw::bus_of(h.src) != rigfw::bus_of(rigfw::leg_board_address(leg_, 0))) return;
+    // a board's answer to the host: relayed back (the last one, should a board answer twice)
+    if (h.dst == rigfw::host_address) {
+      answer_ = h;
+      for (uint8_t k = 0; k < h.len; ++k) answer_payload_[k] = payload[k];
+      answer_waiting_ = true;
+      ++counts_.routed_answers;
+      if (slot_busy_ && slot_board_ == routed_slot && h.src == routed_from_) answered_ = true;
+      return;
+    }
     const uint8_t board = rigfw::node_of(h.src);
     if (board >= boards) return;
     const rigfw::LinkResponse r = req_[board].receive(h, payload);
@@ -216,8 +285,17 @@ class LegBusMaster {
     return static_cast<uint32_t>((static_cast<uint64_t>(bytes) * 10u * 1000000u + config_.baud - 1) / config_.baud);
   }
 
+  static constexpr uint8_t routed_slot = boards + 1; // slot_board_ of a relayed frame's slot
+
   uint8_t leg_;
   LegBusConfig config_;
+  rigfw::FrameHeader routed_{};
+  uint8_t routed_payload_[rigfw::max_payload_bytes] = {};
+  bool routed_waiting_ = false;
+  uint8_t routed_from_ = 0;
+  rigfw::FrameHeader answer_{};
+  uint8_t answer_payload_[rigfw::max_payload_bytes] = {};
+  bool answer_waiting_ = false;
   rigfw::LinkRequester req_[boards];
   rigfw::FrameDecoder decoder_;
   rigfw::LegReference<S> refs_;

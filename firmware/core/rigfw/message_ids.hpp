@@ -13,6 +13,8 @@
 //   param_get        index:u16  ->  param_value index:u16 type:u8 value:4 bytes
 //   param_set        index:u16 value:4 bytes;  param_save: nothing (writes the store to flash)
 //   emergency_stop, reset, keep_alive, identity_get: nothing
+//   body_twist       v:f32 vn:f32 omega:f32, the body origin's twist in the body frame (m/s, rad/s)
+//                    the main board drives until the next, a stop or its host watchdog
 //   identity         leg:u8 joint:u8 firmware major:u8 minor:u8 patch:u8 schema_hash:u32
 //   identity_set     leg:u8 joint:u8
 //   encoder_calibrate  encoder:u8 (0 link, 1 motor, 255 both)  ->  encoder_offsets link:f32 motor:f32
@@ -25,7 +27,7 @@
 
 namespace rigfw {
 
-inline constexpr uint16_t schema_version = 1; //!< raised with every change to the tables
+inline constexpr uint16_t schema_version = 2; //!< raised with every change to the tables (2: body_twist)
 
 //! What a message is for; each purpose owns a fixed range of ids.
 enum class MessageGroup : uint8_t { link = 0, legs = 1, parameters = 2, control = 3, identity = 4, telemetry = 5, ota = 6 };
@@ -63,6 +65,7 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(param_save, 0x25, parameters, 0, 0)                 \
   X(emergency_stop, 0x30, control, 0, 0)                \
   X(reset, 0x31, control, 0, 0)                         \
+  X(body_twist, 0x32, control, 12, 12)                  \
   X(identity_get, 0x40, identity, 0, 0)                 \
   X(identity, 0x41, identity, 9, 9)                     \
   X(identity_set, 0x42, identity, 2, 2)                 \

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "firmware/leg_bus_master.hpp"
+#include "firmware/board_requests.hpp"
 #include "hip/hip_link.hpp"
 #include "rigfw/link_port.hpp"
 #include "rigfw/ota_flash_layout.hpp"

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <vector>
 
-#include "firmware/leg_bus_master.hpp"
+#include "firmware/board_requests.hpp"
 #include "joint/joint_link.hpp"
 #include "rigfw/link_port.hpp"
 #include "righost/emulated_samd21_flash.hpp"

@@ -13,89 +13,16 @@
 #include <memory>
 #include <optional>
 
-#include "hip/hip_link.hpp"
-#include "joint/joint_link.hpp"
+#include "firmware/leg_boards.hpp"
 #include "mainboard/leg_bus_master.hpp"
-#include "rigfw/link_port.hpp"
-#include "righost/emulated_samd21_flash.hpp"
 #include "righost/half_duplex_bus.hpp"
-#include "righost/hip_host.hpp"
-#include "righost/joint_host.hpp"
+
+using leg_bus_test::HipBoard;
+using leg_bus_test::JointBoard;
 
 namespace {
 
 constexpr std::uint8_t leg = 2;
-
-// a board's clock in microseconds, set by the test
-struct UsClock final : righal::Clock {
-  std::uint32_t us = 0;
-  std::uint32_t now_us() override { return us; }
-  std::uint32_t now_ms() override { return us / 1000u; }
-};
-
-struct JointBoard {
-  UsClock clock;
-  righost::JointHost<float> host;
-  joint::Io<float> io{clock, host.serial, host.motor, host.link_encoder, host.motor_encoder, host.end_switches};
-  righost::EmulatedSamd21Flash flash;
-  joint::ParamStore params = joint::make_param_store(joint::param_places(rigfw::joint_ota_layout));
-  std::optional<joint::App<float>> app;
-  std::optional<joint::JointLink<float>> link;
-  std::optional<rigfw::LinkPort> port;
-  righal::Serial* line = nullptr;
-
-  JointBoard(righal::Serial& bus_line, std::uint8_t j) : line(&bus_line) {
-    (void)params.assign(joint::Param::leg, leg);
-    (void)params.assign(joint::Param::joint, j);
-    // the upper joint's design (share/rig/joint1-lqi.json at 200 Hz), so a running joint drives its motor
-    (void)params.assign(joint::Param::k_theta_j, -153.2865f);
-    (void)params.assign(joint::Param::k_omega_j, 4.220591f);
-    (void)params.assign(joint::Param::k_theta_m, 413.76083f);
-    (void)params.assign(joint::Param::k_integral, -1010.9695f);
-    boot(static_cast<std::uint16_t>(0x100u + j));
-  }
-  // a (re)start: RAM gone, parameters as they were
-  void boot(std::uint16_t session) {
-    joint::Config<float> c;
-    joint::apply_params(params, c);
-    app.emplace(c);
-    link.emplace(*app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
-    port.emplace(joint::link_address(params), session);
-  }
-  void run(std::uint32_t now_us) {
-    clock.us = now_us;
-    port->poll(*line, *link);
-    app->tick(io);
-  }
-  [[nodiscard]] bool motor_on() const { return host.motor.enable; }
-};
-
-struct HipBoard {
-  UsClock clock;
-  righost::HipHost<float> host;
-  hip::Io<float> io{clock, host.hip_motor, host.wheel_motor, host.hip_encoder, host.wheel_encoder};
-  righost::EmulatedSamd21Flash flash;
-  hip::ParamStore params = hip::make_param_store(0x3F100, 0x3F200);
-  std::optional<hip::App<float>> app;
-  std::optional<hip::HipLink<float>> link;
-  std::optional<rigfw::LinkPort> port;
-  righal::Serial* line = nullptr;
-
-  explicit HipBoard(righal::Serial& bus_line) : line(&bus_line) {
-    (void)params.assign(hip::Param::leg, leg);
-    hip::Config<float> c;
-    hip::apply_params(params, c);
-    app.emplace(c);
-    link.emplace(*app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
-    port.emplace(hip::link_address(params), 0x200);
-  }
-  void run(std::uint32_t now_us) {
-    clock.us = now_us;
-    port->poll(*line, *link);
-    app->tick(io);
-  }
-  [[nodiscard]] bool motor_on() const { return host.hip_motor.enable || host.wheel_motor.enable; }
-};
 
 // the leg: its bus, the master on it, the three boards; stepped every 10 us of emulated time
 struct Leg {
@@ -103,9 +30,9 @@ struct Leg {
   righost::HalfDuplexBus bus{config.baud};
   righost::HalfDuplexBus::Port& master_line = bus.attach();
   mainboard::LegBusMaster<float> master{leg, config, 0x0301};
-  HipBoard hip{bus.attach()};
-  JointBoard joint1{bus.attach(), 1};
-  JointBoard joint2{bus.attach(), 2};
+  HipBoard hip{bus.attach(), leg};
+  JointBoard joint1{bus.attach(), leg, 1};
+  JointBoard joint2{bus.attach(), leg, 2};
   std::uint32_t now_us = 0;
   bool master_alive = true;
   bool joint2_alive = true;

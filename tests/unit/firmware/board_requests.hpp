@@ -1,5 +1,5 @@
 #pragma once
-// For the tests of a leg board on its bus (joint_link_test.cpp, hip_link_test.cpp): the main
+// For the tests of a board on its bus (joint_link_test.cpp, hip_link_test.cpp, main_board_test.cpp): the main
 // board's asking end (rigfw/link_requester.hpp) talking to one board in wire bytes, and the
 // payloads of the parameter messages. A board is anything with a host serial `bus`, a
 // rigfw::LinkPort `port` and a rigfw::LinkHandler `link`.

@@ -1,0 +1,241 @@
+// The whole robot's boards in emulated time (mainboard/main_board.hpp): the host on the main
+// board's USB link, the main board and its four leg buses at 1 Mbit/s, the twelve leg boards. No
+// physics: the boards' sensors stay where they are, which is all these properties need. Shown: a
+// twist from the host reaches every wheel's board as its reference; keep-alives keep it going and
+// a silent host stops the robot within the main board's watchdog timeout; the host's emergency
+// stop, broadcast, puts all twelve boards' motors at 0 V within a leg slot and the stop frame; the
+// host greets a leg board through the main board's routing and reads and writes its parameters,
+// while the main board's own schedule goes on. CI.
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "firmware/leg_boards.hpp"
+#include "firmware/board_requests.hpp"
+#include "mainboard/main_board.hpp"
+#include "rigfw/frame_decoder.hpp"
+#include "rigfw/link_requester.hpp"
+#include "righost/half_duplex_bus.hpp"
+#include "righost/host_io.hpp"
+
+using leg_bus_test::HipBoard;
+using leg_bus_test::JointBoard;
+using rigfw::LinkResult;
+using rigfw::MessageId;
+
+namespace {
+
+constexpr int legs = 4;
+
+struct Leg {
+  righost::HalfDuplexBus bus;
+  righost::HalfDuplexBus::Port& master_line;
+  HipBoard hip;
+  JointBoard joint1, joint2;
+  Leg(std::uint32_t baud, std::uint8_t l)
+      : bus(baud), master_line(bus.attach()), hip(bus.attach(), l), joint1(bus.attach(), l, 1), joint2(bus.attach(), l, 2) {}
+  void run(std::uint32_t now_us) {
+    hip.run(now_us);
+    joint1.run(now_us);
+    joint2.run(now_us);
+  }
+  [[nodiscard]] bool any_motor_on() const { return hip.motor_on() || joint1.motor_on() || joint2.motor_on(); }
+};
+
+struct Robot {
+  mainboard::MainBoardConfig config;
+  std::vector<std::unique_ptr<Leg>> leg;
+  std::unique_ptr<mainboard::MainBoard<float>> main;
+  righost::Serial host_line; // incoming: the host's bytes; sent: the main board's
+  righal::Serial* lines[legs] = {};
+  std::uint32_t now_us = 0;
+  bool host_greeted = false;
+
+  Robot() {
+    for (std::uint8_t l = 0; l < legs; ++l) {
+      leg.push_back(std::make_unique<Leg>(config.bus.baud, l));
+      lines[l] = &leg.back()->master_line;
+    }
+    main = std::make_unique<mainboard::MainBoard<float>>(mainboard::Config<float>{}, config, 0x0A01, rigfw::OtaVersion{1, 2, 0});
+    main->start(host_line);
+  }
+  void step() {
+    now_us += 10;
+    for (auto& l : leg) l->bus.advance(now_us);
+    main->poll(now_us, host_line, lines);
+    for (auto& l : leg) l->run(now_us);
+  }
+  void run_for(std::uint32_t us) {
+    for (const std::uint32_t end = now_us + us; now_us < end;) step();
+  }
+  [[nodiscard]] bool any_motor_on() const {
+    for (const auto& l : leg)
+      if (l->any_motor_on()) return true;
+    return false;
+  }
+};
+
+// the host's end of the USB link: one asking end per peer (the main board, a leg board through it)
+struct Host {
+  Robot& r;
+  std::vector<rigfw::LinkRequester> ends;
+  std::vector<std::uint8_t> payload; // the last data reply's
+  rigfw::FrameDecoder d;
+
+  explicit Host(Robot& robot) : r(robot) {}
+  std::size_t add(std::uint8_t peer) {
+    ends.emplace_back(rigfw::host_address, peer, static_cast<std::uint16_t>(0x5000 + ends.size()));
+    return ends.size() - 1;
+  }
+  void write(const std::uint8_t* wire, std::size_t n) { r.host_line.incoming.insert(r.host_line.incoming.end(), wire, wire + n); }
+  // the main board's bytes so far, to the end they answer; the last result for `end`
+  LinkResult read(std::size_t end) {
+    LinkResult last = LinkResult::none;
+    for (char c : r.host_line.sent)
+      if (d.push(static_cast<std::uint8_t>(c)) == rigfw::FrameStatus::ok)
+        for (std::size_t k = 0; k < ends.size(); ++k) {
+          const rigfw::LinkResponse resp = ends[k].receive(d.header(), d.payload());
+          if (k == end && resp.result != LinkResult::none) {
+            last = resp.result;
+            if (resp.payload != nullptr) payload.assign(resp.payload, resp.payload + resp.len);
+          }
+        }
+    r.host_line.sent.clear();
+    return last;
+  }
+  // sends, then steps the robot until the answer (or `limit_us`); the answer and the time it took
+  std::pair<LinkResult, std::uint32_t> exchange(std::size_t end, const std::uint8_t* wire, std::size_t n, std::uint32_t limit_us = 50'000) {
+    write(wire, n);
+    const std::uint32_t at = r.now_us;
+    while (r.now_us - at < limit_us) {
+      r.step();
+      const LinkResult got = read(end);
+      if (got != LinkResult::none) return {got, r.now_us - at};
+    }
+    return {LinkResult::none, r.now_us - at};
+  }
+  LinkResult greet(std::size_t end) {
+    std::uint8_t wire[rigfw::max_wire_bytes];
+    return exchange(end, wire, ends[end].hello(wire)).first;
+  }
+  std::pair<LinkResult, std::uint32_t> ask(std::size_t end, MessageId id, const std::vector<std::uint8_t>& p = {}) {
+    std::uint8_t wire[rigfw::max_wire_bytes];
+    return exchange(end, wire, ends[end].request(id, p.data(), static_cast<std::uint8_t>(p.size()), true, wire));
+  }
+  void send_without_answer(std::size_t end, MessageId id, const std::vector<std::uint8_t>& p = {}) {
+    std::uint8_t wire[rigfw::max_wire_bytes];
+    write(wire, ends[end].request(id, p.data(), static_cast<std::uint8_t>(p.size()), false, wire));
+  }
+};
+
+std::vector<std::uint8_t> twist_bytes(float v, float vn, float omega) {
+  std::vector<std::uint8_t> p(12);
+  rigfw::detail::put_u32(p.data(), rigfw::float_bits(v));
+  rigfw::detail::put_u32(p.data() + 4, rigfw::float_bits(vn));
+  rigfw::detail::put_u32(p.data() + 8, rigfw::float_bits(omega));
+  return p;
+}
+
+} // namespace
+
+TEST_CASE("main board: a twist from the host reaches every wheel; a silent host stops the robot within the watchdog's timeout") {
+  Robot r;
+  Host h(r);
+  const std::size_t main = h.add(rigfw::main_board_address);
+  REQUIRE(h.greet(main) == LinkResult::greeted);
+  REQUIRE(h.ask(main, MessageId::body_twist, twist_bytes(0.3f, 0.0f, 0.0f)).first == LinkResult::done);
+  // keep-alives every 100 ms for a second: the robot goes on
+  for (int k = 0; k < 10; ++k) {
+    r.run_for(100'000);
+    h.send_without_answer(main, MessageId::keep_alive);
+  }
+  r.run_for(10'000);
+  CHECK(r.main->counts().watchdog_stops == 0);
+  for (const auto& l : r.leg) {
+    CHECK(l->hip.app->state() == rigfw::BoardState::running);
+    CHECK(l->hip.app->telemetry().wheel_ref_rad_s > 1.0f); // 0.3 m/s at the rim
+  }
+  // silence: the main board stops the robot within its timeout, the wheels' references go to 0
+  const std::uint32_t last = r.now_us - 10'000;
+  std::uint32_t stopped = 0;
+  while (r.now_us - last < 1'000'000 && stopped == 0) {
+    r.step();
+    if (r.main->app().telemetry().twist_ref.v == 0.0f && r.main->counts().watchdog_stops == 1) stopped = r.now_us;
+  }
+  REQUIRE(stopped != 0);
+  CHECK(stopped - last > r.config.host_timeout_us);
+  const std::uint32_t main_period = 40'000;
+  CHECK(stopped - last <= r.config.host_timeout_us + main_period); // the stop is commanded at the app's next tick
+  r.run_for(main_period + 2 * r.config.bus.cycle_us);
+  for (const auto& l : r.leg) CHECK(l->hip.app->telemetry().wheel_ref_rad_s == 0.0f);
+  MESSAGE("host silent: robot stopped " << (stopped - last) / 1000.0 << " ms after its last frame (timeout "
+                                        << r.config.host_timeout_us / 1000 << " ms)");
+}
+
+TEST_CASE("main board: the host's emergency stop, broadcast, puts all twelve boards' motors at 0 V at once") {
+  Robot r;
+  Host h(r);
+  const std::size_t main = h.add(rigfw::main_board_address);
+  REQUIRE(h.greet(main) == LinkResult::greeted);
+  REQUIRE(h.ask(main, MessageId::body_twist, twist_bytes(0.3f, 0.0f, 0.2f)).first == LinkResult::done);
+  r.run_for(100'000);
+  REQUIRE(r.any_motor_on());
+  const rigfw::FrameHeader stop{rigfw::wire_version, 0, h.ends[main].session(), 0, rigfw::broadcast_address, rigfw::host_address,
+                                static_cast<std::uint8_t>(MessageId::emergency_stop), 0};
+  std::uint8_t wire[rigfw::max_wire_bytes];
+  h.write(wire, rigfw::encode_frame(stop, nullptr, wire));
+  const std::uint32_t at = r.now_us;
+  while (r.any_motor_on() && r.now_us - at < 20'000) r.step();
+  const std::uint32_t took = r.now_us - at;
+  const std::uint32_t bound = static_cast<std::uint32_t>((mainboard::frame_wire_bytes(rigfw::reference_message_bytes) +
+                                                          mainboard::frame_wire_bytes(rigfw::hip_state_message_bytes) +
+                                                          mainboard::frame_wire_bytes(0)) *
+                                                         10u) +
+                              r.config.bus.turnaround_us + 20;
+  CHECK(took <= bound);
+  r.run_for(50'000);
+  for (const auto& l : r.leg) {
+    CHECK(l->hip.app->state() == rigfw::BoardState::emergency);
+    CHECK(l->joint1.app->state() == rigfw::BoardState::emergency);
+    CHECK(l->joint2.app->state() == rigfw::BoardState::emergency);
+  }
+  CHECK_FALSE(r.any_motor_on());
+  CHECK(r.main->app().telemetry().twist_ref.v == 0.0f);
+  CHECK(h.read(main) == LinkResult::none); // a broadcast has no answer
+  MESSAGE("host's emergency stop: all 12 boards' motors at 0 V " << took << " us after it reached the main board (bound " << bound << " us)");
+}
+
+TEST_CASE("main board: the host reads and writes a leg board's parameters through the routing, the schedule going on") {
+  Robot r;
+  Host h(r);
+  const std::size_t main = h.add(rigfw::main_board_address);
+  const std::size_t joint = h.add(rigfw::leg_board_address(2, 1));
+  const std::size_t nowhere = h.add(rigfw::bus_address(9, 0));
+  REQUIRE(h.greet(main) == LinkResult::greeted);
+  r.run_for(50'000);
+  const mainboard::LegBusCounts before = r.main->bus(2).counts();
+  REQUIRE(h.greet(joint) == LinkResult::greeted);
+  const auto got = h.ask(joint, MessageId::param_get, leg_bus_test::index_bytes(joint::Param::k_theta_j));
+  REQUIRE(got.first == LinkResult::done);
+  CHECK(leg_bus_test::value_of(h.payload) == -153.2865f);
+  CHECK(got.second < 2 * r.config.bus.cycle_us);
+  // the joint runs (the main board's references): its gains are not to change now
+  REQUIRE(r.leg[2]->joint1.app->state() == rigfw::BoardState::running);
+  const auto set = h.ask(joint, MessageId::param_set, leg_bus_test::set_bytes(joint::Param::k_theta_j, -150.0f));
+  CHECK(set.first == LinkResult::refused);
+  REQUIRE(h.ask(joint, MessageId::identity_get).first == LinkResult::done);
+  CHECK(h.payload[0] == 2);
+  CHECK(h.payload[1] == 1);
+  // the main board's schedule was not disturbed
+  const mainboard::LegBusCounts& c = r.main->bus(2).counts();
+  CHECK(c.timeouts == before.timeouts);
+  CHECK(c.routed - before.routed == 4);
+  CHECK(c.routed_answers - before.routed_answers == 4);
+  CHECK(c.overruns == 0);
+  // an address on no bus: counted, never answered
+  CHECK(h.greet(nowhere) == LinkResult::none);
+  CHECK(r.main->counts().not_routable == 1);
+  CHECK(r.main->counts().route_refused == 0);
+}
