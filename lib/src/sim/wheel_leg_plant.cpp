@@ -16,8 +16,6 @@ namespace rig::sim {
 
 namespace {
 
-constexpr double g_mps2 = 9.80665;
-
 // every field of a state, with the same field of the others
 template <class F, class A, class... B>
 void each_field(F f, A& a, B&... b) {
