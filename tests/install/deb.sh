@@ -16,6 +16,7 @@ dpkg-deb -c "$deb" | awk '{ print $NF }' | sed 's|^\./||' > "$work/contents"
 for f in usr/bin/gen-trajectory usr/bin/lqi-gains usr/bin/kin-solve usr/bin/sim-run usr/bin/log-plot \
   usr/share/man/man1/kin-solve.1 usr/share/man/man1/sim-run.1 usr/share/rig/airsat.json usr/share/rig/wheel-leg.json \
   usr/include/rig/version.hpp usr/include/rig/firmware/core/rigfw/pid.hpp usr/lib/cmake/rig/rigConfig.cmake \
+  usr/share/rig/joint-params.json usr/include/rig/firmware/joint/param_layout.hpp usr/include/rig/firmware/joint/joint_link.hpp \
   usr/share/bash-completion/completions/kin-solve usr/share/bash-completion/completions/sim-run; do
   grep -qx "$f" "$work/contents" || { echo "deb: $f is not in the package" >&2; exit 1; }
 done
