@@ -1,8 +1,8 @@
 #pragma once
 // The hip/wheel board on its leg bus (joint 0 of each leg): what it does with each request the
-// link's answering end admits (rigfw/link_endpoint.hpp). Ping, keep-alive, identity_get and the
-// parameters as every leg board (rigfw/leg_board_link.hpp: set and save refused in READY and
-// RUNNING; a set takes effect at once); then its own:
+// link's answering end admits (rigfw/link_endpoint.hpp). Ping, keep-alive, identity_get, the
+// parameters and the update as every leg board (rigfw/leg_board_link.hpp: set, save and the
+// update's writes refused in READY and RUNNING; a set takes effect at once); then its own:
 //   hip_reference     the hip angle and wheel speed wanted, with the mode (hip/hip_app.hpp: run or
 //                     hold starts an IDLE board); answered with the board's state. A reference for
 //                     another board than this one's identity is refused (bad_payload)
@@ -35,13 +35,16 @@ template <class S>
 class HipLink final : public rigfw::LinkHandler {
  public:
   //! `firmware`: the running image's version, for identity.
-  HipLink(App<S>& app, Io<S>& io, ParamStore& params, righal::Flash& flash, rigfw::OtaVersion firmware)
-      : app_(app), io_(io), params_(params), flash_(flash), firmware_(firmware) {}
+  //! `ota` and `verifier`: the board's update (its transfer over the bus, the image check).
+  HipLink(App<S>& app, Io<S>& io, ParamStore& params, righal::Flash& flash, rigfw::OtaTransfer& ota, righal::ImageVerifier& verifier,
+           rigfw::OtaVersion firmware)
+      : app_(app), io_(io), params_(params), flash_(flash), parts_{params, flash, ota, verifier, rigfw::OtaBoard::hip},
+        firmware_(firmware) {}
 
   rigfw::LinkAnswer handle(rigfw::MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) override {
     using rigfw::MessageId;
     rigfw::LinkAnswer a;
-    switch (rigfw::answer_leg_board(id, payload, len, repeat, reply, app_.state(), identity(), params_, flash_, a)) {
+    switch (rigfw::answer_leg_board(id, payload, len, repeat, reply, app_.state(), identity(), parts_, a)) {
       case rigfw::LegBoardAnswer::params_set: reconfigure(); return a;
       case rigfw::LegBoardAnswer::answered: return a;
       case rigfw::LegBoardAnswer::not_common: break;
@@ -104,6 +107,7 @@ class HipLink final : public rigfw::LinkHandler {
   Io<S>& io_;
   ParamStore& params_;
   righal::Flash& flash_;
+  rigfw::LegBoardParts<param_count> parts_;
   rigfw::OtaVersion firmware_;
 };
 

@@ -49,6 +49,11 @@ struct BoardWheelEncoder final : righal::WheelEncoder {
 };
 
 // the leg bus's UART (an RS-485 transceiver's driver enabled while it sends)
+// no key configured: unsigned images are taken (a board with a key would check Ed25519 here)
+struct NoKeyVerifier final : righal::ImageVerifier {
+  bool has_key() override { return false; }
+  bool verify(const uint8_t*, uint32_t, const uint8_t*) override { return false; }
+};
 struct BusSerial final : righal::Serial {
   int read() override { return g_bus_rx; }
   size_t write(const char* data, size_t size) override {
@@ -91,7 +96,9 @@ int main() {
   static hip::Config<float> config;
   hip::apply_params(params, config);
   static hip::App<float> app(config);
-  static hip::HipLink<float> bus_link(app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
+  static NoKeyVerifier verifier;
+  static rigfw::OtaTransfer ota(rigfw::joint_ota_layout);
+  static hip::HipLink<float> bus_link(app, io, params, flash, ota, verifier, rigfw::OtaVersion{1, 0, 0});
   static rigfw::LinkPort port(hip::link_address(params), static_cast<uint16_t>(g_hip_counts | 1u));
   for (;;) {
     port.poll(bus, bus_link);

@@ -1,9 +1,9 @@
 #pragma once
 // The joint board on its leg bus (paper sections 2.2-2.3): what it does with each request the
 // link's answering end admits (rigfw/link_endpoint.hpp), over the app, its parameters and its
-// flash. Ping, keep-alive, identity_get and the parameters as every leg board
-// (rigfw/leg_board_link.hpp: set and save refused in READY and RUNNING; a set takes effect at once);
-// then its own:
+// flash. Ping, keep-alive, identity_get, the parameters and the update as every leg board
+// (rigfw/leg_board_link.hpp: set, save and the update's writes refused in READY and RUNNING; a
+// set takes effect at once); then its own:
 //   joint_reference      mode run: follow it; mode hold: hold where the last reference put it;
 //                        either starts an IDLE joint (the main board sequences its joints), which
 //                        enters RUNNING holding where it is and follows the next reference. Mode
@@ -38,13 +38,16 @@ template <class S>
 class JointLink final : public rigfw::LinkHandler {
  public:
   //! `firmware`: the running image's version (the boot's), for identity.
-  JointLink(App<S>& app, Io<S>& io, ParamStore& params, righal::Flash& flash, rigfw::OtaVersion firmware)
-      : app_(app), io_(io), params_(params), flash_(flash), firmware_(firmware) {}
+  //! `ota` and `verifier`: the board's update (its transfer over the bus, the image check).
+  JointLink(App<S>& app, Io<S>& io, ParamStore& params, righal::Flash& flash, rigfw::OtaTransfer& ota, righal::ImageVerifier& verifier,
+           rigfw::OtaVersion firmware)
+      : app_(app), io_(io), params_(params), flash_(flash), parts_{params, flash, ota, verifier, rigfw::OtaBoard::joint},
+        firmware_(firmware) {}
 
   rigfw::LinkAnswer handle(rigfw::MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) override {
     using rigfw::MessageId;
     rigfw::LinkAnswer a;
-    switch (rigfw::answer_leg_board(id, payload, len, repeat, reply, app_.state(), identity(), params_, flash_, a)) {
+    switch (rigfw::answer_leg_board(id, payload, len, repeat, reply, app_.state(), identity(), parts_, a)) {
       case rigfw::LegBoardAnswer::params_set: reconfigure(); return a;
       case rigfw::LegBoardAnswer::answered: return a;
       case rigfw::LegBoardAnswer::not_common: break;
@@ -121,6 +124,7 @@ class JointLink final : public rigfw::LinkHandler {
   Io<S>& io_;
   ParamStore& params_;
   righal::Flash& flash_;
+  rigfw::LegBoardParts<param_count> parts_;
   rigfw::OtaVersion firmware_;
 };
 

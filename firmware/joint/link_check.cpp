@@ -35,6 +35,11 @@ struct BoardSerial final : righal::Serial {
   }
 };
 // the leg bus's UART (an RS-485 transceiver's driver enabled while it sends)
+// no key configured: unsigned images are taken (a board with a key would check Ed25519 here)
+struct NoKeyVerifier final : righal::ImageVerifier {
+  bool has_key() override { return false; }
+  bool verify(const uint8_t*, uint32_t, const uint8_t*) override { return false; }
+};
 struct BusSerial final : righal::Serial {
   int read() override { return g_bus_rx; }
   size_t write(const char* data, size_t size) override {
@@ -97,7 +102,9 @@ int main() {
   static joint::Config<float> config;
   joint::apply_params(params, config);
   static joint::App<float> app(config);
-  static joint::JointLink<float> bus_link(app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
+  static NoKeyVerifier verifier;
+  static rigfw::OtaTransfer ota(rigfw::joint_ota_layout);
+  static joint::JointLink<float> bus_link(app, io, params, flash, ota, verifier, rigfw::OtaVersion{1, 0, 0});
   static rigfw::LinkPort port(joint::link_address(params), static_cast<uint16_t>(g_counts[0] | 1u));
   for (;;) {
     port.poll(bus, bus_link);

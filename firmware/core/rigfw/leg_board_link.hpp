@@ -7,14 +7,19 @@
 //   param_*       the board's store (rigfw/param_service.hpp); set and save refused
 //                 (refused_in_state, detail: the state) in READY and RUNNING: a flash write stalls
 //                 the CPU for milliseconds, and gains change only at rest
+//   ota_*         the board's update (rigfw/ota_service.hpp); all but ota_query refused in READY
+//                 and RUNNING, for the same reason (the SAMD21 stalls 6 ms a row erased)
 #include <stddef.h>
 #include <stdint.h>
 
 #include "rigfw/board_state.hpp"
 #include "rigfw/link_endpoint.hpp"
 #include "rigfw/ota_image.hpp"
+#include "rigfw/ota_service.hpp"
+#include "rigfw/ota_transfer.hpp"
 #include "rigfw/param_messages.hpp"
 #include "rigfw/param_service.hpp"
+#include "righal/image_verifier.hpp"
 
 namespace rigfw {
 
@@ -42,26 +47,26 @@ constexpr Identity make_identity(uint8_t leg, uint8_t joint, OtaVersion firmware
 //! True in the states where a board's settings must not change.
 constexpr bool board_active(BoardState s) { return s == BoardState::ready || s == BoardState::running; }
 
-constexpr LinkAnswer link_refusal(Fault f, uint8_t detail) {
-  LinkAnswer a;
-  a.fault = f;
-  a.detail = detail;
-  return a;
-}
+//! What a leg board's common messages work on.
+template <size_t N>
+struct LegBoardParts {
+  ParamStore<N>& params;
+  righal::Flash& flash; //!< the parameters' and the image slots'
+  OtaTransfer& ota;
+  righal::ImageVerifier& verifier;
+  OtaBoard board; //!< the image type this board runs
+};
 
-constexpr LinkAnswer link_data(MessageId id, uint8_t len) {
-  LinkAnswer a;
-  a.reply_id = id;
-  a.reply_len = len;
-  return a;
-}
-
-//! The common messages of a leg board in state `state` with identity `identity` and store
-//! `params` (saved to `flash`).
+//! The common messages of a leg board in state `state` with identity `identity`.
 template <size_t N>
 LegBoardAnswer answer_leg_board(MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply, BoardState state,
-                                const Identity& identity, ParamStore<N>& params, righal::Flash& flash, LinkAnswer& answer) {
+                                const Identity& identity, const LegBoardParts<N>& parts, LinkAnswer& answer) {
   answer = LinkAnswer{};
+  if (is_ota_message(id)) {
+    if (id != MessageId::ota_query && board_active(state)) answer = link_refusal(Fault::refused_in_state, static_cast<uint8_t>(state));
+    else answer = answer_ota(parts.ota, parts.flash, parts.board, parts.verifier, id, payload, len, repeat, reply);
+    return LegBoardAnswer::answered;
+  }
   switch (id) {
     case MessageId::ping:
       for (uint8_t k = 0; k < len; ++k) reply[k] = payload[k];
@@ -79,7 +84,7 @@ LegBoardAnswer answer_leg_board(MessageId id, const uint8_t* payload, uint8_t le
     answer = link_refusal(Fault::refused_in_state, static_cast<uint8_t>(state));
     return LegBoardAnswer::answered;
   }
-  answer = answer_param(params, flash, id, payload, repeat, reply);
+  answer = answer_param(parts.params, parts.flash, id, payload, repeat, reply);
   return id == MessageId::param_set && answer.fault == Fault::none ? LegBoardAnswer::params_set : LegBoardAnswer::answered;
 }
 

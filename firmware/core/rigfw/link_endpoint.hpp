@@ -35,6 +35,22 @@ struct LinkAnswer {
   uint8_t reply_len = 0;               //!< its payload bytes, written by the handler
 };
 
+//! A refusal: the NACK's fault and detail.
+constexpr LinkAnswer link_refusal(Fault f, uint8_t detail) {
+  LinkAnswer a;
+  a.fault = f;
+  a.detail = detail;
+  return a;
+}
+
+//! A data reply of `len` payload bytes (written to the handler's `reply`).
+constexpr LinkAnswer link_data(MessageId id, uint8_t len) {
+  LinkAnswer a;
+  a.reply_id = id;
+  a.reply_len = len;
+  return a;
+}
+
 //! The board's side: executes what the endpoint admits.
 class LinkHandler {
  public:

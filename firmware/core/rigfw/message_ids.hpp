@@ -19,6 +19,10 @@
 //   identity_set     leg:u8 joint:u8
 //   encoder_calibrate  encoder:u8 (0 link, 1 motor, 255 both)  ->  encoder_offsets link:f32 motor:f32
 //   telemetry_rate   period_ms:u16 (0 stops);  telemetry: up to 240 bytes of the main board's record
+//   ota_start        image_bytes:u32;  ota_chunk  offset:u32 data (0-236 bytes);  ota_query: nothing
+//   ota_finish       force:u8 (1: a downgrade allowed);  ota_confirm, ota_rollback: nothing
+//   ota_progress     status:u8 (rigfw::OtaStageStatus) next_offset:u32 check:u8 (rigfw::OtaCheck),
+//                    the answer to every ota request (rigfw/ota_service.hpp)
 #include <stddef.h>
 #include <stdint.h>
 
@@ -27,7 +31,7 @@
 
 namespace rigfw {
 
-inline constexpr uint16_t schema_version = 2; //!< raised with every change to the tables (2: body_twist)
+inline constexpr uint16_t schema_version = 3; //!< raised with every change to the tables (2: body_twist; 3: the ota messages)
 
 //! What a message is for; each purpose owns a fixed range of ids.
 enum class MessageGroup : uint8_t { link = 0, legs = 1, parameters = 2, control = 3, identity = 4, telemetry = 5, ota = 6 };
@@ -72,7 +76,14 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(encoder_calibrate, 0x43, identity, 1, 1)            \
   X(encoder_offsets, 0x44, identity, 8, 8)              \
   X(telemetry_rate, 0x50, telemetry, 2, 2)              \
-  X(telemetry, 0x51, telemetry, 0, 240)
+  X(telemetry, 0x51, telemetry, 0, 240)                 \
+  X(ota_start, 0xE0, ota, 4, 4)                         \
+  X(ota_chunk, 0xE1, ota, 4, 240)                       \
+  X(ota_query, 0xE2, ota, 0, 0)                         \
+  X(ota_finish, 0xE3, ota, 1, 1)                        \
+  X(ota_progress, 0xE4, ota, 6, 6)                      \
+  X(ota_confirm, 0xE5, ota, 0, 0)                       \
+  X(ota_rollback, 0xE6, ota, 0, 0)
 
 // The fault table: name, code, and what the optional detail byte of a NACK then holds. Ranges:
 // 0x01-0x0F the frame's content, 0x10-0x1F sessions, 0x20-0x2F the board's state, 0x30-0x3F

@@ -15,6 +15,7 @@
 #include "rigfw/link_port.hpp"
 #include "rigfw/ota_flash_layout.hpp"
 #include "righost/emulated_samd21_flash.hpp"
+#include "righost/sodium_verifier.hpp"
 #include "righost/hip_host.hpp"
 #include "righost/host_io.hpp"
 
@@ -34,12 +35,14 @@ struct Board {
   righost::Serial bus;
   hip::ParamStore params = hip::make_param_store(page_a, page_b);
   rigfw::ParamSource source;
+  rigfw::OtaTransfer ota{rigfw::joint_ota_layout};
+  righost::SodiumVerifier verifier;
   hip::App<float> app;
   hip::HipLink<float> link;
   rigfw::LinkPort port;
 
   Board(righost::EmulatedSamd21Flash& f, std::uint16_t session)
-      : source(params.load(f)), app(configured(params)), link(app, host.io, params, f, {2, 0, 1}),
+      : source(params.load(f)), app(configured(params)), link(app, host.io, params, f, ota, verifier, {2, 0, 1}),
         port(hip::link_address(params), session) {}
 
   static hip::Config<float> configured(const hip::ParamStore& p) {

@@ -14,6 +14,7 @@
 #include "joint/joint_link.hpp"
 #include "rigfw/link_port.hpp"
 #include "righost/emulated_samd21_flash.hpp"
+#include "righost/sodium_verifier.hpp"
 #include "righost/host_io.hpp"
 #include "righost/joint_host.hpp"
 
@@ -36,13 +37,15 @@ struct Board {
   righost::EmulatedSamd21Flash& flash;
   joint::ParamStore params = joint::make_param_store(places);
   rigfw::ParamSource source;
+  rigfw::OtaTransfer ota{rigfw::joint_ota_layout};
+  righost::SodiumVerifier verifier;
   joint::App<float> app;
   joint::JointLink<float> link;
   rigfw::LinkPort port;
 
   Board(righost::EmulatedSamd21Flash& f, uint16_t session)
       : flash(f), source(joint::load_params(params, f, places)), app(configured(params)),
-        link(app, host.io, params, f, firmware), port(joint::link_address(params), session) {}
+        link(app, host.io, params, f, ota, verifier, firmware), port(joint::link_address(params), session) {}
 
   static joint::Config<float> configured(const joint::ParamStore& p) {
     joint::Config<float> c;

@@ -9,6 +9,7 @@
 #include "joint/joint_link.hpp"
 #include "rigfw/link_port.hpp"
 #include "righost/emulated_samd21_flash.hpp"
+#include "righost/sodium_verifier.hpp"
 #include "righost/hip_host.hpp"
 #include "righost/joint_host.hpp"
 
@@ -27,6 +28,8 @@ struct JointBoard {
   joint::Io<float> io{clock, host.serial, host.motor, host.link_encoder, host.motor_encoder, host.end_switches};
   righost::EmulatedSamd21Flash flash;
   joint::ParamStore params = joint::make_param_store(joint::param_places(rigfw::joint_ota_layout));
+  righost::SodiumVerifier verifier;
+  std::optional<rigfw::OtaTransfer> ota;
   std::optional<joint::App<float>> app;
   std::optional<joint::JointLink<float>> link;
   std::optional<rigfw::LinkPort> port;
@@ -47,7 +50,8 @@ struct JointBoard {
     joint::Config<float> c;
     joint::apply_params(params, c);
     app.emplace(c);
-    link.emplace(*app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
+    ota.emplace(rigfw::joint_ota_layout);
+    link.emplace(*app, io, params, flash, *ota, verifier, rigfw::OtaVersion{1, 0, 0});
     port.emplace(joint::link_address(params), session);
   }
   void run(std::uint32_t now_us) {
@@ -64,6 +68,8 @@ struct HipBoard {
   hip::Io<float> io{clock, host.hip_motor, host.wheel_motor, host.hip_encoder, host.wheel_encoder};
   righost::EmulatedSamd21Flash flash;
   hip::ParamStore params = hip::make_param_store(0x3F100, 0x3F200);
+  righost::SodiumVerifier verifier;
+  rigfw::OtaTransfer ota{rigfw::joint_ota_layout};
   std::optional<hip::App<float>> app;
   std::optional<hip::HipLink<float>> link;
   std::optional<rigfw::LinkPort> port;
@@ -74,7 +80,7 @@ struct HipBoard {
     hip::Config<float> c;
     hip::apply_params(params, c);
     app.emplace(c);
-    link.emplace(*app, io, params, flash, rigfw::OtaVersion{1, 0, 0});
+    link.emplace(*app, io, params, flash, ota, verifier, rigfw::OtaVersion{1, 0, 0});
     port.emplace(hip::link_address(params), static_cast<std::uint16_t>(0x200u + leg));
   }
   void run(std::uint32_t now_us) {

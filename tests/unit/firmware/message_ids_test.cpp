@@ -18,7 +18,8 @@ TEST_CASE("message ids: each group's ids lie in its range, none twice, names uni
     CHECK(std::string(rigfw::message_name(static_cast<uint8_t>(m.id))) == m.name);
   }
   CHECK(rigfw::find_message(0x00) == nullptr);
-  CHECK(rigfw::find_message(0xE0) == nullptr); // the OTA range is kept free
+  CHECK(rigfw::find_message(0xEF) == nullptr); // the end of the OTA range is kept free
+  CHECK(rigfw::find_message(0xE0)->group == rigfw::MessageGroup::ota);
   CHECK(std::string(rigfw::message_name(0x7F)) == "unknown");
   CHECK(static_cast<int>(rigfw::MessageId::emergency_stop) == 0x30);
   CHECK(std::string(rigfw::fault_name(rigfw::Fault::stale_seq)) == "stale_seq");

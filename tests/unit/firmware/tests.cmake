@@ -18,7 +18,7 @@ rig_add_unit_tests(firmware
   ${CMAKE_CURRENT_LIST_DIR}/mainboard_app_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hip_app_test.cpp)
 # the board apps on the host hal (rig keeps rigfw_host to itself)
-target_link_libraries(unit_firmware PRIVATE rigfw_airsat rigfw_joint rigfw_mainboard rigfw_hip rigfw_host)
+target_link_libraries(unit_firmware PRIVATE rigfw_airsat rigfw_joint rigfw_mainboard rigfw_hip rigfw_host PkgConfig::SODIUM)
 # the bus's wire layer (firmware/core: frames, COBS, CRC-32C, ids, receive window, text lines,
 # parameter store) and its golden vectors
 target_sources(unit_firmware PRIVATE
@@ -35,6 +35,7 @@ target_sources(unit_firmware PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/joint_link_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hip_link_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/leg_bus_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/main_board_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/main_board_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ota_bus_test.cpp)
 target_compile_definitions(unit_firmware PRIVATE RIG_BUS_VECTORS="${CMAKE_SOURCE_DIR}/tests/data/bus"
   RIG_SOURCE_SHARE="${CMAKE_SOURCE_DIR}/share/rig")

@@ -1,0 +1,61 @@
+#pragma once
+// A board's over-the-air update messages (rigfw/message_ids.hpp, group ota) answered from its
+// transfer (rigfw/ota_transfer.hpp: every reply names the next offset the board wants), for the
+// board's LinkHandler to call with what the link admits. Every request is answered with
+// ota_progress: the stager's status, the next offset, and why finish refused an image.
+//   ota_start N     staging of an image of N bytes begins at offset 0 (a repeat: where it is)
+//   ota_chunk       offset:u32 and the bytes: written when the offset is the next one; bytes the
+//                   board has are acknowledged; past the next offset refused (wrong_offset)
+//   ota_query       where the transfer is (after a cut link, the host goes on from there)
+//   ota_finish F    the image checked (size, board, SHA-256, signature when keys are configured,
+//                   no downgrade unless F) and marked to test at the next boot
+//   ota_confirm     the image on trial confirmed;  ota_rollback: the previous image back at the
+//                   next boot
+// A repeat of start, finish, confirm or rollback is answered with where things are, not done
+// again; a repeated chunk is harmless (the board already has its bytes). Whether the board may
+// update now (it stalls the CPU for every flash row) is the board's to decide before it calls.
+#include <stddef.h>
+#include <stdint.h>
+
+#include "rigfw/frame.hpp"
+#include "rigfw/link_endpoint.hpp"
+#include "rigfw/ota_transfer.hpp"
+#include "righal/image_verifier.hpp"
+
+namespace rigfw {
+
+inline constexpr size_t ota_progress_bytes = 6;
+
+//! True for the ids answer_ota() takes.
+constexpr bool is_ota_message(MessageId id) {
+  return id == MessageId::ota_start || id == MessageId::ota_chunk || id == MessageId::ota_query || id == MessageId::ota_finish ||
+         id == MessageId::ota_confirm || id == MessageId::ota_rollback;
+}
+
+inline size_t put_ota_progress(uint8_t* out, const OtaTransferReply& r) {
+  out[0] = static_cast<uint8_t>(r.status);
+  detail::put_u32(out + 1, r.next_offset);
+  out[5] = static_cast<uint8_t>(r.check);
+  return ota_progress_bytes;
+}
+
+//! The OTA request `id` for a board of type `board` with its transfer, flash and verifier.
+inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, MessageId id,
+                             const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) {
+  OtaTransferReply r = ota.query();
+  if (!repeat || id == MessageId::ota_chunk) {
+    switch (id) {
+      case MessageId::ota_start: r = ota.start(flash, detail::get_u32(payload)); break;
+      case MessageId::ota_chunk:
+        r = ota.chunk(flash, detail::get_u32(payload), payload + 4, static_cast<uint32_t>(len - 4));
+        break;
+      case MessageId::ota_finish: r = ota.finish(flash, board, verifier, payload[0] != 0); break;
+      case MessageId::ota_confirm: r.status = ota.stager().confirm(flash); break;
+      case MessageId::ota_rollback: r.status = ota.stager().request_rollback(flash, board, verifier, r.check); break;
+      default: break;
+    }
+  }
+  return link_data(MessageId::ota_progress, static_cast<uint8_t>(put_ota_progress(reply, r)));
+}
+
+} // namespace rigfw
