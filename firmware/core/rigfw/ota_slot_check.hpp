@@ -25,6 +25,24 @@ enum class OtaCheck : uint8_t {
   flash_error = 10,      //!< the flash refused a read
 };
 
+//! The check's name, for messages ("unknown" for a number not in the list).
+constexpr const char* ota_check_name(OtaCheck c) {
+  switch (c) {
+    case OtaCheck::ok: return "ok";
+    case OtaCheck::no_image: return "no_image";
+    case OtaCheck::bad_header: return "bad_header";
+    case OtaCheck::wrong_board: return "wrong_board";
+    case OtaCheck::too_large: return "too_large";
+    case OtaCheck::size_mismatch: return "size_mismatch";
+    case OtaCheck::digest_mismatch: return "digest_mismatch";
+    case OtaCheck::signature_missing: return "signature_missing";
+    case OtaCheck::signature_bad: return "signature_bad";
+    case OtaCheck::downgrade: return "downgrade";
+    case OtaCheck::flash_error: return "flash_error";
+  }
+  return "unknown";
+}
+
 //! Checks the image in the slot at `slot` (`slot_bytes` long) for `board`; `h` is its header
 //! when the result is ok (or the decoded header of a failing one, from wrong_board on).
 inline OtaCheck check_slot(righal::Flash& flash, uint32_t slot, uint32_t slot_bytes, OtaBoard board,

@@ -26,6 +26,21 @@ enum class OtaStageStatus : uint8_t {
   not_on_trial = 7, //!< confirm() with no image on trial
 };
 
+//! The status's name, for messages ("unknown" for a number not in the list).
+constexpr const char* ota_stage_status_name(OtaStageStatus s) {
+  switch (s) {
+    case OtaStageStatus::ok: return "ok";
+    case OtaStageStatus::busy: return "busy";
+    case OtaStageStatus::too_large: return "too_large";
+    case OtaStageStatus::wrong_offset: return "wrong_offset";
+    case OtaStageStatus::not_started: return "not_started";
+    case OtaStageStatus::flash_error: return "flash_error";
+    case OtaStageStatus::rejected: return "rejected";
+    case OtaStageStatus::not_on_trial: return "not_on_trial";
+  }
+  return "unknown";
+}
+
 class OtaStager {
  public:
   explicit OtaStager(const OtaLayout& layout) : layout_(layout) {}

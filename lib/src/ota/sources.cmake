@@ -5,6 +5,7 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET GLOBAL libsodium)
 target_sources(rig PRIVATE
   src/ota/signing.cpp
   src/ota/image_file.cpp
-  src/ota/commands.cpp)
+  src/ota/commands.cpp
+  src/ota/bus_push.cpp)
 # (PRIVATE: no header of lib names it; the unit tests that verify on the host link it themselves)
 target_link_libraries(rig PRIVATE PkgConfig::SODIUM)

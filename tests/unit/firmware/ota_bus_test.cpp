@@ -1,9 +1,11 @@
 // The update pushed in chunks over the bus (rigfw/ota_service.hpp through the boards' handlers),
 // from the host through the main board's routing and a leg bus at 1 Mbit/s, in emulated time: a
 // joint refuses it while running; stopped, it stages the image, and its next boot runs it on
-// trial. The link cut at every chunk, the request or its answer lost: the host asks the board
+// trial. The link cut at every chunk and at the finish, the request or its answer lost: the host asks the board
 // where it is and goes on from there, so the bytes sent stay within the image and one chunk a cut.
-// The board side of issue 15's bus transport; ota-push's host side is not written yet. CI.
+// Then twelve boards, the three of each leg one after the other and the legs at once, in at most
+// 1.3 times the time of one leg's three. The board side of issue 15's bus transport and the host's
+// push (rig/ota/bus_push.hpp); ota-push does not drive it yet. CI.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -12,6 +14,7 @@
 
 #include "firmware/board_requests.hpp"
 #include "firmware/robot_boards.hpp"
+#include "rig/ota/bus_push.hpp"
 #include "rig/ota/image_file.hpp"
 #include "rigfw/boot_loader.hpp"
 #include "rigfw/ota_service.hpp"
@@ -25,49 +28,33 @@ namespace {
 
 constexpr std::uint32_t chunk_bytes = 232; // ota_chunk's 236 less a 4-byte margin
 
-struct Progress {
-  rigfw::OtaStageStatus status;
-  std::uint32_t next_offset;
-  rigfw::OtaCheck check;
-};
-Progress progress_of(const std::vector<std::uint8_t>& p) {
-  REQUIRE(p.size() == rigfw::ota_progress_bytes);
-  return {static_cast<rigfw::OtaStageStatus>(p[0]), rigfw::detail::get_u32(p.data() + 1), static_cast<rigfw::OtaCheck>(p[5])};
-}
-
-std::vector<std::uint8_t> u32_bytes(std::uint32_t v) { return {std::uint8_t(v), std::uint8_t(v >> 8), std::uint8_t(v >> 16), std::uint8_t(v >> 24)}; }
-
-// the host's push: start, the chunks at the board's offset, finish; a request whose answer does
-// not come is followed by a query. `cut`: the chunk (by count sent) whose request, or answer, the
-// link loses. Returns the image bytes sent in chunks.
+// the host's push (rig/ota/bus_push.hpp) to one board, a request at a time; `cut`: the chunk (by
+// count sent) whose request, or answer, the link loses. Returns the image bytes sent in chunks.
+// `cut` -1: the finish's answer.
 std::uint64_t push(Host& h, std::size_t end, const std::vector<std::uint8_t>& image, std::optional<int> cut, bool lose_answer) {
-  auto ask = [&](MessageId id, const std::vector<std::uint8_t>& p) {
-    const auto got = h.ask(end, id, p);
-    if (got.first == LinkResult::done) return std::optional<Progress>(progress_of(h.payload));
-    h.ends[end].give_up();
-    REQUIRE(h.ask(end, MessageId::ota_query).first == LinkResult::done); // the link is back
-    return std::optional<Progress>();
-  };
-  REQUIRE(h.ask(end, MessageId::ota_start, u32_bytes(static_cast<std::uint32_t>(image.size()))).first == LinkResult::done);
-  Progress p = progress_of(h.payload);
-  REQUIRE(p.status == rigfw::OtaStageStatus::ok);
-  std::uint64_t sent = 0;
-  for (int k = 0; p.next_offset < image.size(); ++k) {
-    const std::uint32_t at = p.next_offset;
-    const std::uint32_t n = std::min<std::uint32_t>(chunk_bytes, static_cast<std::uint32_t>(image.size()) - at);
-    std::vector<std::uint8_t> chunk = u32_bytes(at);
-    chunk.insert(chunk.end(), image.begin() + at, image.begin() + at + n);
-    if (cut && *cut == k) (lose_answer ? h.lose_next_answer : h.lose_next_request) = true;
-    sent += n;
-    const std::optional<Progress> answer = ask(MessageId::ota_chunk, chunk);
-    p = answer ? *answer : progress_of(h.payload); // after a cut: the query's
-    REQUIRE(p.status == rigfw::OtaStageStatus::ok);
+  rig::ota::BusPush p(image, chunk_bytes, false);
+  int chunks = 0;
+  bool finish_cut = cut && *cut == -1;
+  while (!p.done() && !p.failed()) {
+    const rig::ota::BusPush::Request q = p.next();
+    if (q.id == MessageId::ota_chunk && cut && *cut == chunks++) (lose_answer ? h.lose_next_answer : h.lose_next_request) = true;
+    if (q.id == MessageId::ota_finish && finish_cut) {
+      finish_cut = false;
+      (lose_answer ? h.lose_next_answer : h.lose_next_request) = true;
+    }
+    const auto got = h.ask(end, q.id, q.payload);
+    rig::ota::BusProgress progress;
+    if (got.first == LinkResult::done && rig::ota::read_progress(h.payload, progress)) {
+      p.answered(progress);
+    } else if (got.first == LinkResult::refused) {
+      p.refused(h.last_fault);
+    } else {
+      h.ends[end].give_up();
+      p.lost();
+    }
   }
-  REQUIRE(h.ask(end, MessageId::ota_finish, {0}).first == LinkResult::done);
-  p = progress_of(h.payload);
-  CHECK(p.status == rigfw::OtaStageStatus::ok);
-  CHECK(p.check == rigfw::OtaCheck::ok);
-  return sent;
+  CHECK_MESSAGE(p.done(), p.error());
+  return p.bytes_sent();
 }
 
 std::vector<std::uint8_t> new_image() {
@@ -114,8 +101,9 @@ TEST_CASE("ota over the bus: refused while the joint runs; stopped, staged throu
     r.run_for(50'000);
     REQUIRE(r.leg[1]->joint1.app->state() == rigfw::BoardState::running);
     REQUIRE(h.greet(joint) == LinkResult::greeted);
-    const auto refused = h.ask(joint, MessageId::ota_start, u32_bytes(4000));
+    const auto refused = h.ask(joint, MessageId::ota_start, {0xA0, 0x0F, 0, 0}); // 4000 bytes
     CHECK(refused.first == LinkResult::refused);
+    CHECK(h.last_fault == rigfw::Fault::refused_in_state);
     CHECK(h.ask(joint, MessageId::ota_query).first == LinkResult::done); // a query is always answered
   }
   Stopped s;
@@ -135,7 +123,7 @@ TEST_CASE("ota over the bus: a cut at every chunk, request or answer lost, resum
   const int chunks = static_cast<int>((image.size() + chunk_bytes - 1) / chunk_bytes);
   int tried = 0;
   for (const bool lose_answer : {false, true})
-    for (int cut = 0; cut < chunks; ++cut) {
+    for (int cut = -1; cut < chunks; ++cut) { // -1: the finish
       CAPTURE(cut);
       CAPTURE(lose_answer);
       Stopped s;
@@ -144,6 +132,116 @@ TEST_CASE("ota over the bus: a cut at every chunk, request or answer lost, resum
       check_boots_new(s.r);
       ++tried;
     }
-  CHECK(tried == 2 * chunks);
-  MESSAGE("ota over the bus: " << tried << " cut points, the image's " << chunks << " chunks each losing the request and then the answer");
+  CHECK(tried == 2 * (chunks + 1));
+  MESSAGE("ota over the bus: " << tried << " cut points, the image's " << chunks << " chunks and its finish each losing the request and then the answer");
+}
+
+namespace {
+
+// the pushes of `targets` (host end, image), the boards of a leg one after the other, the legs at
+// once: each leg's current push has one request out at a time; a request unanswered in 30 ms is
+// lost. Returns the emulated time from the first request to the last answer.
+std::uint32_t push_all(Robot& r, Host& h, const std::vector<std::vector<std::pair<std::size_t, std::vector<std::uint8_t>>>>& legs) {
+  struct Leg {
+    std::size_t at = 0;
+    std::optional<rig::ota::BusPush> push;
+    bool waiting = false;
+    std::uint32_t sent_us = 0;
+  };
+  std::vector<Leg> state(legs.size());
+  const std::uint32_t start = r.now_us;
+  for (;;) {
+    bool busy = false;
+    for (std::size_t l = 0; l < legs.size(); ++l) {
+      Leg& s = state[l];
+      if (s.push && (s.push->done() || s.push->failed())) {
+        REQUIRE_MESSAGE(s.push->done(), s.push->error());
+        s.push.reset();
+        ++s.at;
+      }
+      if (s.at == legs[l].size()) continue;
+      busy = true;
+      if (!s.push) s.push.emplace(legs[l][s.at].second, chunk_bytes, false);
+      if (s.waiting) continue;
+      const rig::ota::BusPush::Request q = s.push->next();
+      std::uint8_t wire[rigfw::max_wire_bytes];
+      h.write(wire, h.ends[legs[l][s.at].first].request(q.id, q.payload.data(), static_cast<std::uint8_t>(q.payload.size()), true, wire));
+      s.waiting = true;
+      s.sent_us = r.now_us;
+    }
+    if (!busy) return r.now_us - start;
+    r.step();
+    // the answers, each to the push whose end it answers
+    for (char c : r.host_line.sent) {
+      if (h.d.push(static_cast<std::uint8_t>(c)) != rigfw::FrameStatus::ok) continue;
+      for (std::size_t l = 0; l < legs.size(); ++l) {
+        Leg& s = state[l];
+        if (!s.waiting) continue;
+        const rigfw::LinkResponse resp = h.ends[legs[l][s.at].first].receive(h.d.header(), h.d.payload());
+        rig::ota::BusProgress progress;
+        if (resp.result == LinkResult::done && rig::ota::read_progress({resp.payload, resp.len}, progress)) {
+          s.push->answered(progress);
+          s.waiting = false;
+        } else if (resp.result == LinkResult::refused) {
+          s.push->refused(resp.fault);
+          s.waiting = false;
+        }
+      }
+    }
+    r.host_line.sent.clear();
+    for (std::size_t l = 0; l < legs.size(); ++l) {
+      Leg& s = state[l];
+      if (s.waiting && r.now_us - s.sent_us > 30'000) {
+        h.ends[legs[l][s.at].first].give_up();
+        s.push->lost();
+        s.waiting = false;
+      }
+    }
+  }
+}
+
+std::vector<std::uint8_t> image_for(rigfw::OtaBoard board) {
+  std::vector<std::uint8_t> payload(3000);
+  for (std::size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<std::uint8_t>(i * 31 + static_cast<int>(board));
+  return rig::ota::pack_image(payload, board, {1, 1, 0}, std::nullopt);
+}
+
+// a stopped robot whose host has greeted the three boards of `legs` legs; the pushes, per leg
+struct Fleet {
+  Stopped s;
+  std::vector<std::vector<std::pair<std::size_t, std::vector<std::uint8_t>>>> legs;
+  explicit Fleet(int leg_count) {
+    for (std::uint8_t l = 0; l < leg_count; ++l) {
+      legs.emplace_back();
+      for (std::uint8_t j = 0; j < 3; ++j) {
+        const std::size_t end = j == 1 && l == 1 ? s.joint : s.h.add(rigfw::leg_board_address(l, j));
+        if (!(j == 1 && l == 1)) REQUIRE(s.h.greet(end) == LinkResult::greeted);
+        legs.back().emplace_back(end, image_for(j == 0 ? rigfw::OtaBoard::hip : rigfw::OtaBoard::joint));
+      }
+    }
+  }
+};
+
+void check_all_staged(Robot& r, int leg_count) {
+  righost::SodiumVerifier verifier;
+  for (int l = 0; l < leg_count; ++l) {
+    CAPTURE(l);
+    CHECK(rigfw::boot(r.leg[l]->hip.flash, rigfw::joint_ota_layout, rigfw::OtaBoard::hip, verifier).outcome == rigfw::BootOutcome::run_trial);
+    CHECK(rigfw::boot(r.leg[l]->joint1.flash, rigfw::joint_ota_layout, rigfw::OtaBoard::joint, verifier).outcome == rigfw::BootOutcome::run_trial);
+    CHECK(rigfw::boot(r.leg[l]->joint2.flash, rigfw::joint_ota_layout, rigfw::OtaBoard::joint, verifier).outcome == rigfw::BootOutcome::run_trial);
+  }
+}
+
+} // namespace
+
+TEST_CASE("ota over the bus: twelve boards, the legs at once, in at most 1.3 times one leg's three") {
+  // one leg's three boards, then every leg's
+  Fleet one(1);
+  const std::uint32_t t3 = push_all(one.s.r, one.s.h, one.legs);
+  Fleet all(4);
+  const std::uint32_t t12 = push_all(all.s.r, all.s.h, all.legs);
+  check_all_staged(all.s.r, 4);
+  CHECK(t12 <= 1.3 * t3);
+  MESSAGE("ota over the bus: one leg's 3 boards in " << t3 / 1000.0 << " ms, all 12 in " << t12 / 1000.0 << " ms (" << double(t12) / t3
+                                                      << " times) of emulated time");
 }

@@ -77,6 +77,7 @@ struct Host {
   Robot& r;
   std::vector<rigfw::LinkRequester> ends;
   std::vector<std::uint8_t> payload; // the last data reply's
+  rigfw::Fault last_fault = rigfw::Fault::none; // the last NACK's
   rigfw::FrameDecoder d;
   bool lose_next_request = false; // the next request never reaches the main board
   bool lose_next_answer = false;  // the next answer from the main board never reaches the host
@@ -104,6 +105,7 @@ struct Host {
           const rigfw::LinkResponse resp = ends[k].receive(d.header(), d.payload());
           if (k == end && resp.result != LinkResult::none) {
             last = resp.result;
+            last_fault = resp.fault;
             if (resp.payload != nullptr) payload.assign(resp.payload, resp.payload + resp.len);
           }
         }
