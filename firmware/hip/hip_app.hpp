@@ -108,12 +108,17 @@ class App {
     arrival_us_ = arrived_us;
   }
 
-  //! A manual reset: clears the fault, back to IDLE with the motors off.
-  void reset() { reset_wanted_ = true; }
+  //! A manual reset: clears the fault, back to IDLE with the motors off (a stop before it in the
+  //! same period is undone by it, as they came in that order).
+  void reset() {
+    reset_wanted_ = true;
+    stop_wanted_ = false;
+  }
 
   //! The emergency stop: both motors off now, EMERGENCY from the next period, latched until a reset.
   void stop(Io<S>& io) {
     stop_wanted_ = true;
+    reset_wanted_ = false; // a reset before it in the same period does not undo it
     motors_off(io);
   }
 
@@ -212,6 +217,8 @@ class App {
       return;
     }
     if (config_.reference_timeout_us == 0 || tel_.reference_timed_out || now_us - last_reference_us_ <= config_.reference_timeout_us) return;
+    // low power has its motors off already: the hold would drive the hip again
+    if (tel_.mode == rigfw::LegMode::low_power) return;
     tel_.reference_timed_out = true;
     ++tel_.reference_timeouts;
     tel_.mode = rigfw::LegMode::hold;

@@ -9,7 +9,7 @@
 //   emergency_stop    both motors off at once, EMERGENCY latched until a reset
 //   reset             IDLE at the next period, the fault cleared
 //   identity_set      leg 0-3 (joint 0: the hip board is always joint 0), saved to flash at once;
-//                     the board answers at its new address after its next reset
+//                     the board takes it (its address, identity_get's answer) at its next start
 //   encoder_calibrate encoder 0 (the hip's): its present reading becomes its zero (not while
 //                     running); answered with the offset in counts (the second field 0: the
 //                     wheel's counter needs no zero)
@@ -39,7 +39,7 @@ class HipLink final : public rigfw::LinkHandler {
   HipLink(App<S>& app, Io<S>& io, ParamStore& params, righal::Flash& flash, rigfw::OtaTransfer& ota, righal::ImageVerifier& verifier,
            rigfw::OtaVersion firmware)
       : app_(app), io_(io), params_(params), flash_(flash), parts_{params, flash, ota, verifier, rigfw::OtaBoard::hip},
-        firmware_(firmware) {}
+        identity_(rigfw::make_identity(static_cast<uint8_t>(param(params, Param::leg)), rigfw::hip_board, firmware)) {}
 
   rigfw::LinkAnswer handle(rigfw::MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) override {
     using rigfw::MessageId;
@@ -61,9 +61,9 @@ class HipLink final : public rigfw::LinkHandler {
     }
   }
 
-  [[nodiscard]] rigfw::Identity identity() const {
-    return rigfw::make_identity(static_cast<uint8_t>(param(params_, Param::leg)), rigfw::hip_board, firmware_);
-  }
+  //! The identity the board started with, its bus address's (identity_set takes effect at the
+  //! next start).
+  [[nodiscard]] const rigfw::Identity& identity() const { return identity_; }
 
  private:
   void reconfigure() {
@@ -96,7 +96,7 @@ class HipLink final : public rigfw::LinkHandler {
       if (rigfw::board_active(app_.state())) return rigfw::link_refusal(rigfw::Fault::refused_in_state, static_cast<uint8_t>(app_.state()));
       uint32_t counts = 0;
       if (!io_.hip_encoder.read(counts)) return rigfw::link_refusal(rigfw::Fault::calibration_failed, 0);
-      (void)params_.assign(Param::hip_zero_counts, float(counts));
+      if (params_.assign(Param::hip_zero_counts, float(counts)) != rigfw::Fault::none) return rigfw::link_refusal(rigfw::Fault::calibration_failed, 0);
       reconfigure();
     }
     const size_t n = rigfw::put_encoder_offsets(reply, param(params_, Param::hip_zero_counts), 0.0f);
@@ -108,7 +108,7 @@ class HipLink final : public rigfw::LinkHandler {
   ParamStore& params_;
   righal::Flash& flash_;
   rigfw::LegBoardParts<param_count> parts_;
-  rigfw::OtaVersion firmware_;
+  rigfw::Identity identity_;
 };
 
 } // namespace hip

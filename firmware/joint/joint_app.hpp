@@ -92,6 +92,14 @@ class App {
     reference_arrived_ = true;
     arrival_stamped_ = false;
   }
+  //! The main board is alive but sends no new target (a hold): the watchdog counts from
+  //! `arrived_us`, the target stays where it is.
+  void note_reference(uint32_t arrived_us) {
+    reference_arrived_ = true;
+    arrival_stamped_ = true;
+    arrival_us_ = arrived_us;
+  }
+
   //! The same, taken off the bus at clock reading `arrived_us`: the watchdog counts from then
   //! rather than from the next control period.
   void set_reference(S theta_rad, S omega_rad_s, uint32_t arrived_us) {

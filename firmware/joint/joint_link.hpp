@@ -12,8 +12,8 @@
 //                        another joint than this board's identity is refused (bad_payload)
 //   emergency_stop       EMERGENCY, the motor off at once, latched until a reset
 //   reset                IDLE, the fault cleared
-//   identity_set         leg 0-3, joint 1-2, saved to flash at once; the board answers at its new
-//                        address after its next reset
+//   identity_set         leg 0-3, joint 1-2, saved to flash at once; the board takes it (its
+//                        address, identity_get's answer) at its next start
 //   encoder_calibrate    the encoders' present readings become their zeros (not while running);
 //                        answered with the offsets in counts; saved with param_save
 // Everything else: not_supported.
@@ -42,7 +42,8 @@ class JointLink final : public rigfw::LinkHandler {
   JointLink(App<S>& app, Io<S>& io, ParamStore& params, righal::Flash& flash, rigfw::OtaTransfer& ota, righal::ImageVerifier& verifier,
            rigfw::OtaVersion firmware)
       : app_(app), io_(io), params_(params), flash_(flash), parts_{params, flash, ota, verifier, rigfw::OtaBoard::joint},
-        firmware_(firmware) {}
+        identity_(rigfw::make_identity(static_cast<uint8_t>(param(params, Param::leg)), static_cast<uint8_t>(param(params, Param::joint)),
+                                       firmware)) {}
 
   rigfw::LinkAnswer handle(rigfw::MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) override {
     using rigfw::MessageId;
@@ -64,10 +65,9 @@ class JointLink final : public rigfw::LinkHandler {
     }
   }
 
-  [[nodiscard]] rigfw::Identity identity() const {
-    return rigfw::make_identity(static_cast<uint8_t>(param(params_, Param::leg)), static_cast<uint8_t>(param(params_, Param::joint)),
-                                firmware_);
-  }
+  //! The identity the board started with, its bus address's (identity_set takes effect at the
+  //! next start).
+  [[nodiscard]] const rigfw::Identity& identity() const { return identity_; }
 
  private:
   [[nodiscard]] bool running() const { return rigfw::board_active(app_.state()); }
@@ -83,10 +83,10 @@ class JointLink final : public rigfw::LinkHandler {
     rigfw::JointReference<S> r;
     const rigfw::Identity me = identity();
     if (!rigfw::decode(payload, len, r) || r.to.leg != me.leg || r.to.joint != me.joint) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
-    if (!repeat && r.mode != rigfw::LegMode::low_power) {
-      if (app_.state() == rigfw::BoardState::idle) app_.command(io_, rigfw::BoardEvent::start);
-      if (r.mode == rigfw::LegMode::run) app_.set_reference(r.theta_rad, r.omega_rad_s, io_.clock.now_us());
-    }
+    if (!repeat && r.mode != rigfw::LegMode::low_power && app_.state() == rigfw::BoardState::idle) app_.command(io_, rigfw::BoardEvent::start);
+    // run: the new target; hold and low power: none, but the main board is there (the watchdog)
+    if (!repeat && r.mode == rigfw::LegMode::run) app_.set_reference(r.theta_rad, r.omega_rad_s, io_.clock.now_us());
+    else if (!repeat) app_.note_reference(io_.clock.now_us());
     const rigfw::JointState<S> state = app_.state_message(me.leg, me.joint);
     return rigfw::link_data(rigfw::MessageId::joint_state, static_cast<uint8_t>(rigfw::encode(state, reply)));
   }
@@ -112,8 +112,11 @@ class JointLink final : public rigfw::LinkHandler {
       uint32_t link_counts = 0, motor_counts = 0;
       if (link && !io_.link_encoder.read(link_counts)) return rigfw::link_refusal(rigfw::Fault::calibration_failed, 0);
       if (motor && !io_.motor_encoder.read(motor_counts)) return rigfw::link_refusal(rigfw::Fault::calibration_failed, 1);
-      if (link) (void)params_.assign(Param::link_zero_counts, float(link_counts));
-      if (motor) (void)params_.assign(Param::motor_zero_counts, float(motor_counts));
+      // a reading the parameter's limits refuse (an encoder of more counts) fails the calibration
+      if (link && params_.assign(Param::link_zero_counts, float(link_counts)) != rigfw::Fault::none)
+        return rigfw::link_refusal(rigfw::Fault::calibration_failed, 0);
+      if (motor && params_.assign(Param::motor_zero_counts, float(motor_counts)) != rigfw::Fault::none)
+        return rigfw::link_refusal(rigfw::Fault::calibration_failed, 1);
       reconfigure();
     }
     const size_t n = rigfw::put_encoder_offsets(reply, param(params_, Param::link_zero_counts), param(params_, Param::motor_zero_counts));
@@ -125,7 +128,7 @@ class JointLink final : public rigfw::LinkHandler {
   ParamStore& params_;
   righal::Flash& flash_;
   rigfw::LegBoardParts<param_count> parts_;
-  rigfw::OtaVersion firmware_;
+  rigfw::Identity identity_;
 };
 
 } // namespace joint

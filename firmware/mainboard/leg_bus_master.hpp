@@ -12,9 +12,14 @@
 // when idle, else when the slot under way ends), before any further poll.
 // Routing: a frame the host sent to a board of this bus (or to all of them) is relayed as it came,
 // in a slot of its own: in the idle time after the cycle's polls when its slot fits before the
-// next cycle, else after the next cycle's polls. The board answers the host (its second peer,
-// rigfw/link_endpoint.hpp), and the master hands that answer back for the host's line. One routed
-// frame waits at a time; a second is refused (the host's retry comes), and counted.
+// next cycle, else after the next cycle's polls (the first after a cycle's polls always goes, so
+// a long one, a flash write's, makes that cycle late rather than wait for ever). A slot lasts the
+// frame, the longest answer its request can have and the turnaround, plus the flash's stall for
+// a request that writes flash; a broadcast's, only the frame. The board answers the host (its
+// second peer, rigfw/link_endpoint.hpp), and the master hands that answer back for the host's
+// line. One routed request and one broadcast wait at a time; another is refused (a request's
+// retry comes; the host resends a broadcast it was told was refused), and counted. A stop waits
+// for the slot under way: with a relayed exchange in flight, for up to that slot's length.
 // Units: the clock in microseconds (wrap-safe differences).
 #include <stddef.h>
 #include <stdint.h>
@@ -35,6 +40,10 @@ struct LegBusConfig {
   uint32_t baud = 1000000;    //!< 8N1: 10 bits a byte (doc/design.md, The leg buses: why 1 Mbit/s)
   uint32_t cycle_us = 10000;  //!< every board polled once a cycle (share/rig/wheel-leg.json bus_latency_s)
   uint32_t turnaround_us = 100; //!< the time a board may take to start its answer after a request ends
+  //! The longest a board's CPU stalls writing its flash in one request (the SAMD21: a 6 ms row
+  //! erase and 2.5 ms a page; a chunk opens a row and fills up to four pages): a relayed request
+  //! that writes flash waits this much longer for its answer.
+  uint32_t flash_stall_us = 20000;
 };
 
 //! The wire bytes of a frame with a payload of `len` bytes (COBS's worst case and the delimiter).
@@ -43,7 +52,7 @@ constexpr size_t frame_wire_bytes(size_t len) { return rigfw::cobs_max_encoded(r
 //! What a leg bus's master has counted since it started.
 struct LegBusCounts {
   uint32_t cycles = 0;      //!< cycles begun
-  uint32_t overruns = 0;    //!< cycles begun late, the last one still running at its successor's time
+  uint32_t overruns = 0;    //!< cycles begun late: the last one's work still running at their time
   uint32_t polls = 0;       //!< references sent
   uint32_t states = 0;      //!< states received in answer
   uint32_t greetings = 0;   //!< HELLOs sent
@@ -84,15 +93,19 @@ class LegBusMaster {
   void emergency_stop() { stop_wanted_ = true; }
 
   //! A frame from the host for a board of this bus (or a broadcast to them), relayed in a slot of
-  //! its own. False, and nothing kept, while another waits.
+  //! its own. False, and nothing kept, while another of its kind (a request, a broadcast) waits.
   bool route(const rigfw::FrameHeader& h, const uint8_t* payload) {
-    if (routed_waiting_) {
+    // a broadcast waits apart (nobody answers it, so no retry would bring it again)
+    const bool broadcast = is_broadcast(h.dst);
+    bool& waiting = broadcast ? routed_broadcast_waiting_ : routed_waiting_;
+    if (waiting) {
       ++counts_.route_refused;
       return false;
     }
-    routed_ = h;
-    for (uint8_t k = 0; k < h.len; ++k) routed_payload_[k] = payload[k];
-    routed_waiting_ = true;
+    (broadcast ? broadcast_ : routed_) = h;
+    uint8_t* keep = broadcast ? broadcast_payload_ : routed_payload_;
+    for (uint8_t k = 0; k < h.len; ++k) keep[k] = payload[k];
+    waiting = true;
     return true;
   }
 
@@ -116,22 +129,24 @@ class LegBusMaster {
     }
     if (!in_cycle_) {
       // a relayed frame in the idle time, when its slot ends before the next cycle
-      if (routed_waiting_ && started_ && static_cast<int32_t>(cycle_start_us_ - (now_us + routed_slot_us())) >= 0) {
+      if (started_ && routed_fits(now_us)) {
         start_routed_slot(now_us, line);
         return;
       }
       if (started_ && static_cast<int32_t>(now_us - cycle_start_us_) < 0) return;
-      // the cycle's time has come (a late one starts now, and the schedule from it)
-      if (started_ && static_cast<int32_t>(now_us - cycle_start_us_) >= static_cast<int32_t>(config_.cycle_us)) {
-        ++counts_.overruns;
-        cycle_start_us_ = now_us;
-      }
+      // the cycle's time has come: late (the last one's work still running then) counts as an
+      // overrun; a whole cycle late, the schedule starts again from now
+      if (started_ && now_us - cycle_start_us_ > config_.turnaround_us) ++counts_.overruns;
+      if (started_ && now_us - cycle_start_us_ >= config_.cycle_us) cycle_start_us_ = now_us;
       if (!started_) cycle_start_us_ = now_us;
       started_ = in_cycle_ = true;
       next_board_ = 0;
+      routed_this_cycle_ = false;
       ++counts_.cycles;
     }
-    if (next_board_ == boards && routed_waiting_) {
+    // after the polls: a broadcast, or a relayed frame when it fits before the next cycle (the
+    // first of a cycle always goes, so a long one is not starved; it makes the next cycle late)
+    if (next_board_ == boards && (routed_fits(now_us) || ((routed_broadcast_waiting_ || routed_waiting_) && !routed_this_cycle_))) {
       start_routed_slot(now_us, line);
       return;
     }
@@ -176,24 +191,47 @@ class LegBusMaster {
     deadline_us_ = now_us + wire_time_us(n + frame_wire_bytes(answer_len)) + config_.turnaround_us;
   }
 
-  // a relayed frame's slot at most: the frame, the largest answer, the turnaround
-  [[nodiscard]] uint32_t routed_slot_us() const {
-    return wire_time_us(frame_wire_bytes(routed_.len) + rigfw::max_wire_bytes) + config_.turnaround_us;
+  static constexpr bool is_broadcast(uint8_t dst) { return rigfw::bus_of(dst) == rigfw::every || rigfw::node_of(dst) == rigfw::every; }
+
+  // the frame a routed slot sends next: a waiting broadcast first
+  [[nodiscard]] const rigfw::FrameHeader& next_routed() const { return routed_broadcast_waiting_ ? broadcast_ : routed_; }
+
+  // a relayed frame's slot at most: the frame; unless a broadcast, the largest answer its request
+  // can have (a ping's echo, else param_info's 37 bytes) and the turnaround; for a request that
+  // writes the board's flash, the flash's stall
+  [[nodiscard]] uint32_t routed_slot_us(const rigfw::FrameHeader& h) const {
+    const uint32_t frame = wire_time_us(frame_wire_bytes(h.len));
+    if (is_broadcast(h.dst)) return frame;
+    const auto id = static_cast<rigfw::MessageId>(h.msg_id);
+    const size_t answer = id == rigfw::MessageId::ping ? h.len : routed_answer_max;
+    const bool writes_flash = id == rigfw::MessageId::param_save || id == rigfw::MessageId::identity_set ||
+                              (h.msg_id >= static_cast<uint8_t>(rigfw::MessageId::ota_start) &&
+                               h.msg_id <= static_cast<uint8_t>(rigfw::MessageId::ota_rollback));
+    return frame + wire_time_us(frame_wire_bytes(answer)) + config_.turnaround_us + (writes_flash ? config_.flash_stall_us : 0);
+  }
+
+  // a relayed frame is waiting and its slot ends before the next cycle begins
+  [[nodiscard]] bool routed_fits(uint32_t now_us) const {
+    if (!routed_waiting_ && !routed_broadcast_waiting_) return false;
+    const uint32_t next_cycle = in_cycle_ ? cycle_start_us_ + config_.cycle_us : cycle_start_us_;
+    return static_cast<int32_t>(next_cycle - (now_us + routed_slot_us(next_routed()))) >= 0;
   }
 
   void start_routed_slot(uint32_t now_us, righal::Serial& line) {
-    uint8_t wire[rigfw::max_wire_bytes];
-    const size_t n = rigfw::encode_frame(routed_, routed_payload_, wire);
+    const bool broadcast = routed_broadcast_waiting_;
+    const rigfw::FrameHeader& h = broadcast ? broadcast_ : routed_;
+    uint8_t wire[rigfw::max_wire_bytes] = {};
+    const size_t n = rigfw::encode_frame(h, broadcast ? broadcast_payload_ : routed_payload_, wire);
     (void)line.write(reinterpret_cast<const char*>(wire), n);
-    routed_waiting_ = false;
+    (broadcast ? routed_broadcast_waiting_ : routed_waiting_) = false;
+    routed_this_cycle_ = true;
     ++counts_.routed;
     // a broadcast has no answer: the slot ends with its bytes
-    const bool broadcast = rigfw::node_of(routed_.dst) == rigfw::every;
     slot_board_ = broadcast ? boards : routed_slot;
-    routed_from_ = routed_.dst;
+    routed_from_ = h.dst;
     slot_busy_ = true;
     answered_ = false;
-    deadline_us_ = now_us + (broadcast ? wire_time_us(n) : routed_slot_us());
+    deadline_us_ = now_us + routed_slot_us(h);
   }
 
   void send_stop(uint32_t now_us, righal::Serial& line) {
@@ -286,6 +324,7 @@ class LegBusMaster {
   }
 
   static constexpr uint8_t routed_slot = boards + 1; // slot_board_ of a relayed frame's slot
+  static constexpr size_t routed_answer_max = 37;     // param_info, the longest answer but a ping's
 
   uint8_t leg_;
   LegBusConfig config_;
@@ -293,6 +332,10 @@ class LegBusMaster {
   uint8_t routed_payload_[rigfw::max_payload_bytes] = {};
   bool routed_waiting_ = false;
   uint8_t routed_from_ = 0;
+  bool routed_this_cycle_ = false;
+  rigfw::FrameHeader broadcast_{};
+  uint8_t broadcast_payload_[rigfw::max_payload_bytes] = {};
+  bool routed_broadcast_waiting_ = false;
   rigfw::FrameHeader answer_{};
   uint8_t answer_payload_[rigfw::max_payload_bytes] = {};
   bool answer_waiting_ = false;

@@ -4,8 +4,9 @@
 //   - the host's line: each good frame for the main board goes to its answering end
 //     (rigfw/link_endpoint.hpp, mainboard/host_link.hpp), each frame for a leg board is routed to
 //     that leg's bus (mainboard/leg_bus_master.hpp relays it and hands its answer back), a
-//     broadcast is taken here and relayed to every bus; an emergency stop, however addressed,
-//     also goes to every bus at once, ahead of the schedule;
+//     broadcast is taken here and relayed to every bus; an emergency stop to the main board or to
+//     every board goes to every bus at once, ahead of the schedule, one to every board of a bus
+//     to that bus; one to a single board is routed as any request;
 //   - the host watchdog: once the host has a session, a host silent for host_timeout_us stops the
 //     robot (mainboard_app.hpp's stop: the wheels stop, the hips hold) until its next command;
 //   - the app's tick every period: the legs' last states in, the references out to the buses;

@@ -14,7 +14,8 @@
 //   a repeat         (a seq already executed) as the first time, without executing it again
 // A broadcast (the bus or node nibble 15) is executed and never answered, as the boards of a bus
 // would answer at once. The emergency stop is executed whatever its session and seq, a repeat
-// too, and then answered as any request: stopping is always safe and never harmful twice. Frames for another address are not this end's business
+// too, and then answered as any request: stopping is always safe and never harmful twice; a
+// broadcast stop touches no window. Frames for another address are not this end's business
 // (the main board routes them; rigfw/bus_address.hpp).
 #include <stddef.h>
 #include <stdint.h>
@@ -129,6 +130,13 @@ class LinkEndpoint {
     const bool stop = id == MessageId::emergency_stop;
     LinkAnswer stopped;
     if (stop) stopped = handler.handle(id, payload, h.len, false, reply);
+    // a broadcast stop is answered by nobody, so it goes no further: its seq, whatever it is, must
+    // not move a peer's window (a stop with an old seq would otherwise refuse that peer's next
+    // requests as stale until its seqs wrapped round)
+    if (stop && broadcast) {
+      r.event = LinkEvent::executed;
+      return r;
+    }
 
     Fault why = Fault::none;
     Peer* sender = find(h.src);

@@ -22,6 +22,7 @@ namespace leg_bus_test {
 struct Master {
   rigfw::LinkRequester req;
   std::vector<std::uint8_t> payload; // the last data reply's
+  int frames = 0;                     // the frames the board sent in the last exchange
 
   explicit Master(std::uint8_t board_address) : req(rigfw::main_board_address, board_address, 40) {}
 
@@ -32,8 +33,10 @@ struct Master {
     b.port.poll(b.bus, b.link);
     rigfw::LinkResponse last;
     rigfw::FrameDecoder d;
+    frames = 0;
     for (char c : b.bus.sent)
       if (d.push(static_cast<std::uint8_t>(c)) == rigfw::FrameStatus::ok) {
+        ++frames;
         last = req.receive(d.header(), d.payload());
         if (last.payload != nullptr) payload.assign(last.payload, last.payload + last.len);
       }

@@ -144,6 +144,7 @@ TEST_CASE("hip link: references come back as the board's state; the stop is 0 V 
 
   // the stop: both drivers off before any further period runs, then EMERGENCY, latched
   CHECK(m.ask(b, MessageId::emergency_stop, {}, false).result == LinkResult::none);
+  CHECK(m.frames == 0); // not answered
   CHECK_FALSE(b.host.hip_motor.enable);
   CHECK_FALSE(b.host.wheel_motor.enable);
   b.run_for(10);

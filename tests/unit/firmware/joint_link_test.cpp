@@ -151,6 +151,7 @@ TEST_CASE("joint link: references start the joint and are answered with its stat
 
   // the stop, wanting no answer (as the main board sends it): latched until a reset
   CHECK(m.ask(b, MessageId::emergency_stop, {}, false).result == LinkResult::none);
+  CHECK(m.frames == 0); // not answered
   CHECK(b.app.state() == rigfw::BoardState::emergency);
   CHECK(m.ask(b, MessageId::joint_reference, reference(me.leg, me.joint, rigfw::LegMode::run, 0.2f)).result == LinkResult::done);
   run_for(b, 20);
@@ -203,13 +204,16 @@ TEST_CASE("joint link: identity, set once and kept, moves the board to its new a
     CHECK(m.ask(b, MessageId::identity_set, {4, 1}).fault == Fault::bad_payload);
     CHECK(m.ask(b, MessageId::identity_set, {2, 0}).fault == Fault::bad_payload); // joint 0 is the hip board
     REQUIRE(m.ask(b, MessageId::identity_set, {2, 2}).result == LinkResult::done);
+    // until its next start it is the board it was: its references, its identity
     REQUIRE(m.ask(b, MessageId::identity_get).result == LinkResult::done);
-    CHECK(m.payload[0] == 2);
-    CHECK(m.payload[1] == 2);
+    CHECK(m.payload[0] == 0);
+    CHECK(m.payload[1] == 1);
+    CHECK(m.ask(b, MessageId::joint_reference, reference(0, 1, rigfw::LegMode::run, 0.1f)).result == LinkResult::done);
   }
   Board after(flash, 8);
   CHECK(after.port.endpoint().address() == rigfw::leg_board_address(2, 2));
   CHECK(after.link.identity().leg == 2);
+  CHECK(after.link.identity().joint == 2);
 }
 
 TEST_CASE("joint link: the encoders' present readings become their zeros") {

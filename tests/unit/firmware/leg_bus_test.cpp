@@ -113,7 +113,7 @@ TEST_CASE("leg bus: the emergency stop reaches every board; their motors are at 
   const std::uint32_t bound = static_cast<std::uint32_t>(slot_us(rigfw::hip_state_message_bytes) + mainboard::frame_wire_bytes(0) * 10u) + 20;
   int trials = 0;
   std::uint32_t worst = 0;
-  // the command at 60 points of a cycle, in steps of 170 us
+  // the command at 59 points of a cycle, in steps of 170 us
   for (std::uint32_t offset = 0; offset < l.config.cycle_us; offset += 170) {
     Leg t;
     t.run_for(40'000 + offset);

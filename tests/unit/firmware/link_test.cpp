@@ -242,6 +242,25 @@ TEST_CASE("link endpoint: two peers at once (the main board and the host through
   CHECK(send(board, handler, from(frame(MessageId::ping, {}, 0x60, 101), host)).reply.h.msg_id == static_cast<uint8_t>(MessageId::pong));
 }
 
+TEST_CASE("link endpoint: a broadcast stop with any seq leaves the sender's window where it was") {
+  rigfw::LinkEndpoint board(board_address, 7);
+  CountingHandler handler;
+  // far into the seq space (400 s of a 100 Hz schedule), then stops numbered from 0 and from half a
+  // wrap ahead, as a master that counts its stops apart from its polls sends them
+  send(board, handler, frame(MessageId::hello, hello_payload(0x44, 40000), 0x44, 39999));
+  CHECK(send(board, handler, frame(MessageId::param_set, set_payload(1, 1), 0x44, 40000)).receipt.event == LinkEvent::executed);
+  for (const uint16_t seq : {uint16_t{0}, uint16_t{7232}, uint16_t{40001 + 20000}}) {
+    CAPTURE(seq);
+    const Exchange e = send(board, handler, frame(MessageId::emergency_stop, {}, 0x44, seq, rigfw::broadcast_address));
+    CHECK(e.receipt.event == LinkEvent::executed);
+    CHECK(e.receipt.reply_bytes == 0);
+  }
+  CHECK(handler.stops == 3);
+  const Exchange next = send(board, handler, frame(MessageId::param_set, set_payload(1, 2), 0x44, 40001));
+  CHECK(next.receipt.event == LinkEvent::executed);
+  CHECK(handler.last_value == 2);
+}
+
 TEST_CASE("link endpoint: a broadcast is executed and never answered; the emergency stop whatever its session") {
   rigfw::LinkEndpoint board(board_address, 7);
   CountingHandler handler;

@@ -95,7 +95,7 @@ TEST_CASE("main board: the host's emergency stop, broadcast, puts all twelve boa
   }
   CHECK_FALSE(r.any_motor_on());
   CHECK(r.main->app().telemetry().twist_ref.v == 0.0f);
-  CHECK(h.read(main) == LinkResult::none); // a broadcast has no answer
+  CHECK(r.host_line.sent.empty()); // a broadcast has no answer
   MESSAGE("host's emergency stop: all 12 boards' motors at 0 V " << took << " us after it reached the main board (bound " << bound << " us)");
 }
 
@@ -130,4 +130,36 @@ TEST_CASE("main board: the host reads and writes a leg board's parameters throug
   CHECK(h.greet(nowhere) == LinkResult::none);
   CHECK(r.main->counts().not_routable == 1);
   CHECK(r.main->counts().route_refused == 0);
+}
+
+TEST_CASE("main board: a stop while a routed exchange of the largest frames is under way waits for it, and no longer") {
+  Robot r;
+  Host h(r);
+  const std::size_t main = h.add(rigfw::main_board_address);
+  const std::size_t joint = h.add(rigfw::leg_board_address(3, 2));
+  REQUIRE(h.greet(main) == LinkResult::greeted);
+  REQUIRE(h.ask(main, MessageId::body_twist, twist_bytes(0.3f, 0.0f, 0.0f)).first == LinkResult::done);
+  REQUIRE(h.greet(joint) == LinkResult::greeted);
+  r.run_for(30'000);
+  REQUIRE(r.any_motor_on());
+  // a 240-byte ping to the joint, and the stop as soon as the ping's slot has begun on its bus
+  std::uint8_t wire[rigfw::max_wire_bytes];
+  const std::vector<std::uint8_t> big(rigfw::max_payload_bytes, 0x55);
+  h.write(wire, h.ends[joint].request(MessageId::ping, big.data(), static_cast<std::uint8_t>(big.size()), true, wire));
+  const std::uint32_t routed_before = r.main->bus(3).counts().routed;
+  while (r.main->bus(3).counts().routed == routed_before) r.step();
+  const rigfw::FrameHeader stop{rigfw::wire_version, 0, h.ends[main].session(), 0, rigfw::broadcast_address, rigfw::host_address,
+                                static_cast<std::uint8_t>(MessageId::emergency_stop), 0};
+  h.write(wire, rigfw::encode_frame(stop, nullptr, wire));
+  const std::uint32_t at = r.now_us;
+  while (r.any_motor_on() && r.now_us - at < 20'000) r.step();
+  const std::uint32_t took = r.now_us - at;
+  // the ping's slot (its frame, its echo, the turnaround), then the stop's frame
+  const std::uint32_t slot = static_cast<std::uint32_t>(2 * mainboard::frame_wire_bytes(rigfw::max_payload_bytes) * 10) + r.config.bus.turnaround_us;
+  const std::uint32_t bound = slot + static_cast<std::uint32_t>(mainboard::frame_wire_bytes(0) * 10) + 20;
+  CHECK(took <= bound);
+  CHECK(took > slot / 2); // it did wait for the exchange
+  CHECK_FALSE(r.any_motor_on());
+  CHECK(r.leg[3]->bus.collisions() == 0);
+  MESSAGE("a stop behind a 240-byte routed ping: all motors at 0 V " << took << " us after it reached the main board (bound " << bound << " us)");
 }
