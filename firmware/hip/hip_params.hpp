@@ -17,11 +17,7 @@ using ParamStore = rigfw::ParamStore<param_count>;
 inline ParamStore make_param_store(uint32_t page_a, uint32_t page_b) { return ParamStore(param_layout, page_a, page_b); }
 
 //! Parameter `p`'s value (every Param is within the store).
-inline float param(const ParamStore& store, Param::Index p) {
-  float v = 0;
-  (void)store.get(p, v);
-  return v;
-}
+inline float param(const ParamStore& store, Param::Index p) { return store.value(p); }
 
 //! The parameters' values in an app configuration (the rest of `c` as it was; the control period
 //! is the firmware's own, which control_period_us reports).

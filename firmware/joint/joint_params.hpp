@@ -55,11 +55,7 @@ inline rigfw::ParamSource load_params(ParamStore& store, righal::Flash& flash, c
 }
 
 //! Parameter `p`'s value (every Param is within the store).
-inline float param(const ParamStore& store, Param::Index p) {
-  float v = 0;
-  (void)store.get(p, v);
-  return v;
-}
+inline float param(const ParamStore& store, Param::Index p) { return store.value(p); }
 
 //! The parameters' values in an app configuration (the rest of `c` as it was; the control period
 //! is the firmware's own, which control_period_us reports).

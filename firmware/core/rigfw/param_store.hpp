@@ -167,6 +167,9 @@ class ParamStore {
     return true;
   }
 
+  //! The value of parameter `index`, 0 past the end.
+  [[nodiscard]] float value(uint16_t index) const { return index < N ? image_.values[index] : 0.0f; }
+
   //! The index of the parameter named `name`, or -1.
   [[nodiscard]] int find(const char* name) const {
     for (size_t k = 0; k < N; ++k)

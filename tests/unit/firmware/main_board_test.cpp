@@ -74,10 +74,7 @@ TEST_CASE("main board: the host's emergency stop, broadcast, puts all twelve boa
   REQUIRE(h.ask(main, MessageId::body_twist, twist_bytes(0.3f, 0.0f, 0.2f)).first == LinkResult::done);
   r.run_for(100'000);
   REQUIRE(r.any_motor_on());
-  const rigfw::FrameHeader stop{rigfw::wire_version, 0, h.ends[main].session(), 0, rigfw::broadcast_address, rigfw::host_address,
-                                static_cast<std::uint8_t>(MessageId::emergency_stop), 0};
-  std::uint8_t wire[rigfw::max_wire_bytes];
-  h.write(wire, rigfw::encode_frame(stop, nullptr, wire));
+  h.broadcast_stop(main);
   const std::uint32_t at = r.now_us;
   while (r.any_motor_on() && r.now_us - at < 20'000) r.step();
   const std::uint32_t took = r.now_us - at;
@@ -148,9 +145,7 @@ TEST_CASE("main board: a stop while a routed exchange of the largest frames is u
   h.write(wire, h.ends[joint].request(MessageId::ping, big.data(), static_cast<std::uint8_t>(big.size()), true, wire));
   const std::uint32_t routed_before = r.main->bus(3).counts().routed;
   while (r.main->bus(3).counts().routed == routed_before) r.step();
-  const rigfw::FrameHeader stop{rigfw::wire_version, 0, h.ends[main].session(), 0, rigfw::broadcast_address, rigfw::host_address,
-                                static_cast<std::uint8_t>(MessageId::emergency_stop), 0};
-  h.write(wire, rigfw::encode_frame(stop, nullptr, wire));
+  h.broadcast_stop(main);
   const std::uint32_t at = r.now_us;
   while (r.any_motor_on() && r.now_us - at < 20'000) r.step();
   const std::uint32_t took = r.now_us - at;

@@ -72,10 +72,7 @@ struct Stopped {
   Stopped() {
     REQUIRE(h.greet(main) == LinkResult::greeted);
     r.run_for(50'000);
-    const rigfw::FrameHeader stop{rigfw::wire_version, 0, h.ends[main].session(), 0, rigfw::broadcast_address, rigfw::host_address,
-                                  static_cast<std::uint8_t>(MessageId::emergency_stop), 0};
-    std::uint8_t wire[rigfw::max_wire_bytes];
-    h.write(wire, rigfw::encode_frame(stop, nullptr, wire));
+    h.broadcast_stop(main);
     r.run_for(20'000);
     REQUIRE(r.leg[1]->joint1.app->state() == rigfw::BoardState::emergency);
     REQUIRE(h.greet(joint) == LinkResult::greeted);

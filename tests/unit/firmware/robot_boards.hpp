@@ -133,6 +133,13 @@ struct Host {
     std::uint8_t wire[rigfw::max_wire_bytes];
     return exchange(end, wire, ends[end].request(id, p.data(), static_cast<std::uint8_t>(p.size()), true, wire));
   }
+  // the emergency stop to every board, in the session of `end` (nobody answers it)
+  void broadcast_stop(std::size_t end) {
+    const rigfw::FrameHeader stop{rigfw::wire_version, 0, ends[end].session(), 0, rigfw::broadcast_address, rigfw::host_address,
+                                  static_cast<std::uint8_t>(MessageId::emergency_stop), 0};
+    std::uint8_t wire[rigfw::max_wire_bytes];
+    write(wire, rigfw::encode_frame(stop, nullptr, wire));
+  }
   void send_without_answer(std::size_t end, MessageId id, const std::vector<std::uint8_t>& p = {}) {
     std::uint8_t wire[rigfw::max_wire_bytes];
     write(wire, ends[end].request(id, p.data(), static_cast<std::uint8_t>(p.size()), false, wire));
