@@ -7,7 +7,7 @@
 //   param_*       the board's store (rigfw/param_service.hpp); set and save refused
 //                 (refused_in_state, detail: the state) in READY and RUNNING: a flash write stalls
 //                 the CPU for milliseconds, and gains change only at rest
-//   ota_*         the board's update (rigfw/ota_service.hpp); all but ota_query refused in READY
+//   ota_*         the board's update (rigfw/ota_service.hpp); all but query and status refused in READY
 //                 and RUNNING, for the same reason (the SAMD21 stalls 6 ms a row erased)
 #include <stddef.h>
 #include <stdint.h>
@@ -63,7 +63,7 @@ LegBoardAnswer answer_leg_board(MessageId id, const uint8_t* payload, uint8_t le
                                 const Identity& identity, const LegBoardParts<N>& parts, LinkAnswer& answer) {
   answer = LinkAnswer{};
   if (is_ota_message(id)) {
-    if (id != MessageId::ota_query && board_active(state)) answer = link_refusal(Fault::refused_in_state, static_cast<uint8_t>(state));
+    if (!is_ota_reading(id) && board_active(state)) answer = link_refusal(Fault::refused_in_state, static_cast<uint8_t>(state));
     else answer = answer_ota(parts.ota, parts.flash, parts.board, parts.verifier, id, payload, len, repeat, reply);
     return LegBoardAnswer::answered;
   }

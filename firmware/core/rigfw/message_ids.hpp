@@ -22,7 +22,9 @@
 //   ota_start        image_bytes:u32;  ota_chunk  offset:u32 data (0-236 bytes);  ota_query: nothing
 //   ota_finish       force:u8 (1: a downgrade allowed);  ota_confirm, ota_rollback: nothing
 //   ota_progress     status:u8 (rigfw::OtaStageStatus) next_offset:u32 check:u8 (rigfw::OtaCheck),
-//                    the answer to every ota request (rigfw/ota_service.hpp)
+//                    the answer to every ota request but the status (rigfw/ota_service.hpp)
+//   ota_status       nothing  ->  ota_slots phase:u8 (rigfw::BootPhase), then for the primary and
+//                    the secondary slot valid:u8 major:u16 minor:u16 patch:u16 (valid 0: no header)
 #include <stddef.h>
 #include <stdint.h>
 
@@ -83,7 +85,9 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(ota_finish, 0xE3, ota, 1, 1)                        \
   X(ota_progress, 0xE4, ota, 6, 6)                      \
   X(ota_confirm, 0xE5, ota, 0, 0)                       \
-  X(ota_rollback, 0xE6, ota, 0, 0)
+  X(ota_rollback, 0xE6, ota, 0, 0)                      \
+  X(ota_status, 0xE7, ota, 0, 0)                        \
+  X(ota_slots, 0xE8, ota, 15, 15)
 
 // The fault table: name, code, and what the optional detail byte of a NACK then holds. Ranges:
 // 0x01-0x0F the frame's content, 0x10-0x1F sessions, 0x20-0x2F the board's state, 0x30-0x3F

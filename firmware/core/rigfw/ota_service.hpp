@@ -11,6 +11,8 @@
 //                   no downgrade unless F) and marked to test at the next boot
 //   ota_confirm     the image on trial confirmed;  ota_rollback: the previous image back at the
 //                   next boot
+//   ota_status      ota_slots: the update's phase (on trial, reverting, ...) and both slots'
+//                   versions, read from the flash (what ota-push status lists)
 // A repeat of start, finish, confirm or rollback is answered with where things are, not done
 // again; a repeated chunk is harmless (the board already has its bytes). Whether the board may
 // update now (it stalls the CPU for every flash row) is the board's to decide before it calls.
@@ -19,17 +21,39 @@
 
 #include "rigfw/frame.hpp"
 #include "rigfw/link_endpoint.hpp"
+#include "rigfw/boot_journal.hpp"
+#include "rigfw/ota_slot_check.hpp"
 #include "rigfw/ota_transfer.hpp"
 #include "righal/image_verifier.hpp"
 
 namespace rigfw {
 
 inline constexpr size_t ota_progress_bytes = 6;
+inline constexpr size_t ota_slots_bytes = 15;
 
 //! True for the ids answer_ota() takes.
 constexpr bool is_ota_message(MessageId id) {
   return id == MessageId::ota_start || id == MessageId::ota_chunk || id == MessageId::ota_query || id == MessageId::ota_finish ||
-         id == MessageId::ota_confirm || id == MessageId::ota_rollback;
+         id == MessageId::ota_confirm || id == MessageId::ota_rollback || id == MessageId::ota_status;
+}
+
+//! True for the ota requests that only read (always answered, whatever the board's state).
+constexpr bool is_ota_reading(MessageId id) { return id == MessageId::ota_query || id == MessageId::ota_status; }
+
+//! ota_slots: the update's phase and both slots' versions, from the flash.
+inline size_t put_ota_slots(uint8_t* out, righal::Flash& flash, const OtaLayout& layout) {
+  BootState s;
+  out[0] = read_boot_state(flash, layout, s) == righal::FlashResult::ok ? static_cast<uint8_t>(s.phase) : 0xFFu;
+  const uint32_t slots[2] = {layout.primary, layout.secondary};
+  for (int k = 0; k < 2; ++k) {
+    OtaVersion v;
+    uint8_t* p = out + 1 + 7 * k;
+    p[0] = slot_version(flash, slots[k], v) ? 1 : 0;
+    detail::put_u16(p + 1, p[0] != 0 ? v.major : 0);
+    detail::put_u16(p + 3, p[0] != 0 ? v.minor : 0);
+    detail::put_u16(p + 5, p[0] != 0 ? v.patch : 0);
+  }
+  return ota_slots_bytes;
 }
 
 inline size_t put_ota_progress(uint8_t* out, const OtaTransferReply& r) {
@@ -42,6 +66,7 @@ inline size_t put_ota_progress(uint8_t* out, const OtaTransferReply& r) {
 //! The OTA request `id` for a board of type `board` with its transfer, flash and verifier.
 inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, MessageId id,
                              const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) {
+  if (id == MessageId::ota_status) return link_data(MessageId::ota_slots, static_cast<uint8_t>(put_ota_slots(reply, flash, ota.stager().layout())));
   OtaTransferReply r = ota.query();
   if (!repeat || id == MessageId::ota_chunk) {
     switch (id) {
