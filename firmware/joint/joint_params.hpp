@@ -11,6 +11,7 @@
 #include "joint/param_layout.hpp"
 #include "joint/settings.hpp"
 #include "rigfw/ota_flash_layout.hpp"
+#include "rigfw/ota_self_test.hpp"
 #include "rigfw/param_store.hpp"
 
 namespace joint {
@@ -27,6 +28,13 @@ struct ParamPlaces {
 
 constexpr ParamPlaces param_places(const rigfw::OtaLayout& l) {
   return {l.parameters + l.row_bytes, l.parameters + 2 * l.row_bytes, l.parameters};
+}
+
+//! True when the parameter area holds something at `places` that load_params() could not read
+//! (rigfw/ota_self_test.hpp: a new image that cannot read its parameters does not confirm itself).
+inline bool params_unreadable(righal::Flash& flash, const ParamPlaces& places, rigfw::ParamSource source) {
+  const uint32_t where[3] = {places.page_a, places.page_b, places.settings_v1};
+  return rigfw::params_unreadable(flash, where, 3, source);
 }
 static_assert(rigfw::record_bytes<rigfw::ParamImage<param_count>>() <= rigfw::joint_ota_layout.row_bytes,
               "a parameter page is one row of the SAMD21's flash");

@@ -1,4 +1,4 @@
-// The joint board's self-test after an update (joint/self_test.hpp) on the emulated SAMD21 with
+// The joint board's self-test after an update (rigfw/ota_self_test.hpp) on the emulated SAMD21 with
 // a factory 1.0.0 image: a staged 1.1.0 boots on trial, runs its controller with its sensors
 // answering and confirms itself; one whose encoder does not answer (the emulator's way of naming
 // a version that fails) stays unconfirmed and the next boot brings 1.0.0 back; a parameter store
@@ -12,7 +12,7 @@
 
 #include "joint/joint_app.hpp"
 #include "joint/joint_params.hpp"
-#include "joint/self_test.hpp"
+#include "rigfw/ota_self_test.hpp"
 #include "ota/ota_board.hpp"
 #include "rigfw/ota_service.hpp"
 #include "righost/joint_host.hpp"
@@ -38,7 +38,7 @@ Slots status_of(ota_test::Board& b) {
 
 // one boot of the board and `seconds` of its app with the self-test; the boot's outcome and the
 // test's end state. `encoders_answer` false: the version that fails its self-test.
-std::pair<rigfw::BootResult, joint::SelfTestState> boot_and_run(ota_test::Board& b, double seconds, bool encoders_answer) {
+std::pair<rigfw::BootResult, rigfw::SelfTestState> boot_and_run(ota_test::Board& b, double seconds, bool encoders_answer) {
   const rigfw::BootResult r = rigfw::boot(b.flash, b.layout, rigfw::OtaBoard::joint, b.verifier);
   righost::JointHost<double> host;
   host.link_encoder.answers = host.motor_encoder.answers = encoders_answer;
@@ -49,7 +49,7 @@ std::pair<rigfw::BootResult, joint::SelfTestState> boot_and_run(ota_test::Board&
   joint::apply_params(params, c);
   joint::App<double> app(c);
   rigfw::OtaStager stager(b.layout);
-  joint::SelfTest test(r.outcome == rigfw::BootOutcome::run_trial, joint::params_unreadable(b.flash, places, source));
+  rigfw::OtaSelfTest test(r.outcome == rigfw::BootOutcome::run_trial, joint::params_unreadable(b.flash, places, source));
   for (int ms = 0; ms < seconds * 1000; ++ms) {
     ++host.clock.now;
     if (app.tick(host.io)) test.step(app.telemetry(), stager, b.flash);
@@ -72,7 +72,7 @@ TEST_CASE("joint self-test: a new image on trial confirms itself once its contro
   auto [r, state] = boot_and_run(b, 0.5, true);
   CHECK(r.outcome == rigfw::BootOutcome::run_trial);
   CHECK(r.header.version == rigfw::OtaVersion{1, 1, 0});
-  CHECK(state == joint::SelfTestState::running);
+  CHECK(state == rigfw::SelfTestState::running);
   CHECK(status_of(b).phase == rigfw::BootPhase::trial);
   CHECK(status_of(b).primary == rigfw::OtaVersion{1, 1, 0});
   CHECK(status_of(b).secondary == rigfw::OtaVersion{1, 0, 0});
@@ -80,13 +80,13 @@ TEST_CASE("joint self-test: a new image on trial confirms itself once its contro
   std::tie(r, state) = boot_and_run(b, 0.1, true);
   CHECK(r.outcome == rigfw::BootOutcome::run_confirmed);
   CHECK(r.header.version == rigfw::OtaVersion{1, 0, 0});
-  CHECK(state == joint::SelfTestState::not_on_trial);
+  CHECK(state == rigfw::SelfTestState::not_on_trial);
 
   // again, and long enough: confirmed, and it stays
   REQUIRE(b.stage(new_image, 232, false, check) == rigfw::OtaStageStatus::ok);
   std::tie(r, state) = boot_and_run(b, 1.5, true);
   CHECK(r.outcome == rigfw::BootOutcome::run_trial);
-  CHECK(state == joint::SelfTestState::passed);
+  CHECK(state == rigfw::SelfTestState::passed);
   CHECK(status_of(b).phase == rigfw::BootPhase::idle);
   std::tie(r, state) = boot_and_run(b, 0.1, true);
   CHECK(r.outcome == rigfw::BootOutcome::run_confirmed);
@@ -106,7 +106,7 @@ TEST_CASE("joint self-test: a version whose sensors do not answer, or that canno
     REQUIRE(b.stage(bad_image, 232, false, check) == rigfw::OtaStageStatus::ok);
     auto [r, state] = boot_and_run(b, 2.0, false);
     CHECK(r.outcome == rigfw::BootOutcome::run_trial);
-    CHECK(state == joint::SelfTestState::failed);
+    CHECK(state == rigfw::SelfTestState::failed);
     CHECK(status_of(b).phase == rigfw::BootPhase::trial); // still unconfirmed: ota-push status shows it
     std::tie(r, state) = boot_and_run(b, 0.1, true);
     CHECK(r.outcome == rigfw::BootOutcome::run_confirmed);
@@ -123,6 +123,6 @@ TEST_CASE("joint self-test: a version whose sensors do not answer, or that canno
     REQUIRE(b.stage(bad_image, 232, false, check) == rigfw::OtaStageStatus::ok);
     const auto [r, state] = boot_and_run(b, 2.0, true);
     CHECK(r.outcome == rigfw::BootOutcome::run_trial);
-    CHECK(state == joint::SelfTestState::failed);
+    CHECK(state == rigfw::SelfTestState::failed);
   }
 }

@@ -1,21 +1,24 @@
 #pragma once
-// The joint board's self-test after an update (doc/design.md, OTA: MCUboot's test, confirm or
-// revert). A new image boots on trial and confirms itself once it has shown that it works:
+// A leg board's self-test after an update (doc/design.md, OTA: MCUboot's test, confirm or
+// revert), for the joint and the hip/wheel boards alike. A new image boots on trial and confirms
+// itself once it has shown that it works:
 //   - its parameters load: a copy of this layout or the previous one was found, or the parameter
 //     area is blank (a board never configured); a store it cannot read fails the test;
-//   - its controller runs: `periods` control periods (1 s at 200 Hz by default);
+//   - its controller runs: `periods` control periods (1 s at the joint's 200 Hz, 2 s at the hip's);
 //   - its sensors answer: no fault latched meanwhile (a dead encoder, a switch, the spring).
 // Then it confirms through the stager (a flash write, done once). A failed test leaves the image
 // unconfirmed: the board goes on as the main board tells it, and its next boot reverts to the old
 // image. Not on trial (a confirmed image), the test does nothing.
 #include <stdint.h>
 
-#include "joint/joint_app.hpp"
-#include "joint/joint_params.hpp"
+#include <stddef.h>
+
+#include "rigfw/leg_fault.hpp"
 #include "rigfw/ota_stager.hpp"
 #include "rigfw/param_store.hpp"
+#include "righal/flash.hpp"
 
-namespace joint {
+namespace rigfw {
 
 enum class SelfTestState : uint8_t {
   not_on_trial = 0, //!< a confirmed image: nothing to do
@@ -26,12 +29,13 @@ enum class SelfTestState : uint8_t {
 
 enum class SelfTestFailure : uint8_t { none = 0, parameters = 1, fault = 2, confirm = 3 };
 
-//! True when the parameter area holds something at `places` that load_params() could not read
-//! (not blank, yet the defaults were taken).
-inline bool params_unreadable(righal::Flash& flash, const ParamPlaces& places, rigfw::ParamSource source) {
-  if (source != rigfw::ParamSource::defaults) return false;
-  const uint32_t where[3] = {places.page_a, places.page_b, places.settings_v1};
-  for (uint32_t at : where) {
+//! True when the parameter area holds something at the `count` offsets `places` (the store's
+//! pages, an older layout's record) that the board's load could not read: not blank, yet the
+//! defaults were taken.
+inline bool params_unreadable(righal::Flash& flash, const uint32_t* places, size_t count, ParamSource source) {
+  if (source != ParamSource::defaults) return false;
+  for (size_t k = 0; k < count; ++k) {
+    const uint32_t at = places[k];
     uint8_t head[8];
     if (flash.read(at, head, sizeof head) != righal::FlashResult::ok) return true;
     for (uint8_t b : head)
@@ -40,20 +44,21 @@ inline bool params_unreadable(righal::Flash& flash, const ParamPlaces& places, r
   return false;
 }
 
-class SelfTest {
+class OtaSelfTest {
  public:
   //! The test of a boot that ran the image `on_trial` (rigfw::BootOutcome::run_trial), whose
   //! parameters loaded `unreadable` or not (params_unreadable()).
-  SelfTest(bool on_trial, bool params_unreadable, uint32_t periods = 200)
+  OtaSelfTest(bool on_trial, bool params_unreadable, uint32_t periods = 200)
       : state_(on_trial ? SelfTestState::running : SelfTestState::not_on_trial), periods_(periods) {
     if (on_trial && params_unreadable) fail(SelfTestFailure::parameters);
   }
 
-  //! After each app.tick(): counts the app's periods, confirms through `stager` when they pass.
-  template <class S>
-  SelfTestState step(const Telemetry<S>& tel, rigfw::OtaStager& stager, righal::Flash& flash) {
+  //! After each period of the app: `tel` is its telemetry (its `fault`, a LegFault, and its
+  //! `periods`); confirms through `stager` when the periods have passed.
+  template <class Telemetry>
+  SelfTestState step(const Telemetry& tel, OtaStager& stager, righal::Flash& flash) {
     if (state_ != SelfTestState::running) return state_;
-    if (tel.fault != Fault::none) {
+    if (tel.fault != LegFault::none) {
       fail(SelfTestFailure::fault);
       return state_;
     }
@@ -62,7 +67,7 @@ class SelfTest {
       first_period_ = tel.periods;
     }
     if (tel.periods - first_period_ < periods_) return state_;
-    if (stager.confirm(flash) == rigfw::OtaStageStatus::ok) state_ = SelfTestState::passed;
+    if (stager.confirm(flash) == OtaStageStatus::ok) state_ = SelfTestState::passed;
     else fail(SelfTestFailure::confirm);
     return state_;
   }
@@ -83,4 +88,4 @@ class SelfTest {
   bool started_ = false;
 };
 
-} // namespace joint
+} // namespace rigfw
