@@ -19,7 +19,8 @@
 // second peer, rigfw/link_endpoint.hpp), and the master hands that answer back for the host's
 // line. One routed request and one broadcast wait at a time; another is refused (a request's
 // retry comes; the host resends a broadcast it was told was refused), and counted. A stop waits
-// for the slot under way: with a relayed exchange in flight, for up to that slot's length.
+// for the slot under way: with a relayed exchange in flight, for up to that slot's length, which
+// while a board runs is at most LegBusConfig::running_slot_max_us (a longer frame is refused then).
 // Units: the clock in microseconds (wrap-safe differences).
 #include <stddef.h>
 #include <stdint.h>
@@ -44,6 +45,11 @@ struct LegBusConfig {
   //! erase and 2.5 ms a page; a chunk opens a row and fills up to four pages): a relayed request
   //! that writes flash waits this much longer for its answer.
   uint32_t flash_stall_us = 20000;
+  //! While a board of the bus is READY or RUNNING, a relayed exchange may hold the bus this long
+  //! at most (its frame, its longest answer, the turnaround): a longer one is refused, so that an
+  //! emergency stop waits no more than this and its own frame (3.2 ms, inside a joint's 5 ms
+  //! control period). A 240-byte ping, 5.2 ms, waits for the boards to stop.
+  uint32_t running_slot_max_us = 3000;
 };
 
 //! The wire bytes of a frame with a payload of `len` bytes (COBS's worst case and the delimiter).
@@ -65,6 +71,7 @@ struct LegBusCounts {
   uint32_t routed_answers = 0; //!< answers relayed back to the host
   uint32_t route_refused = 0;  //!< host frames refused while another waited
   uint32_t routed_timeouts = 0; //!< relayed requests whose answer did not come by the deadline
+  uint32_t route_too_long = 0;  //!< host frames refused as too long while a board ran
 };
 
 template <class S>
@@ -95,6 +102,12 @@ class LegBusMaster {
   //! A frame from the host for a board of this bus (or a broadcast to them), relayed in a slot of
   //! its own. False, and nothing kept, while another of its kind (a request, a broadcast) waits.
   bool route(const rigfw::FrameHeader& h, const uint8_t* payload) {
+    // while a board runs, no exchange may hold the bus longer than a stop may wait (a running
+    // board refuses to write flash, so its answer comes without the flash's stall)
+    if (boards_active() && routed_slot_us(h, false) > config_.running_slot_max_us) {
+      ++counts_.route_too_long;
+      return false;
+    }
     // a broadcast waits apart (nobody answers it, so no retry would bring it again)
     const bool broadcast = is_broadcast(h.dst);
     bool& waiting = broadcast ? routed_broadcast_waiting_ : routed_waiting_;
@@ -166,6 +179,12 @@ class LegBusMaster {
   [[nodiscard]] const LegBusConfig& config() const { return config_; }
   [[nodiscard]] bool greeted(uint8_t board) const { return req_[board].greeted(); }
 
+  //! True when a board's last state was READY or RUNNING.
+  [[nodiscard]] bool boards_active() const {
+    const auto active = [](rigfw::BoardState s) { return s == rigfw::BoardState::ready || s == rigfw::BoardState::running; };
+    return active(states_.hip.state) || active(states_.joint[0].state) || active(states_.joint[1].state);
+  }
+
  private:
   void start_slot(uint8_t board, uint32_t now_us, righal::Serial& line) {
     uint8_t wire[rigfw::max_wire_bytes];
@@ -199,15 +218,17 @@ class LegBusMaster {
   // a relayed frame's slot at most: the frame; unless a broadcast, the largest answer its request
   // can have (a ping's echo, else param_info's 37 bytes) and the turnaround; for a request that
   // writes the board's flash, the flash's stall
-  [[nodiscard]] uint32_t routed_slot_us(const rigfw::FrameHeader& h) const {
+  [[nodiscard]] uint32_t routed_slot_us(const rigfw::FrameHeader& h, bool with_flash_stall = true) const {
     const uint32_t frame = wire_time_us(frame_wire_bytes(h.len));
     if (is_broadcast(h.dst)) return frame;
     const auto id = static_cast<rigfw::MessageId>(h.msg_id);
     const size_t answer = id == rigfw::MessageId::ping ? h.len : routed_answer_max;
     const bool writes_flash = id == rigfw::MessageId::param_save || id == rigfw::MessageId::identity_set ||
-                              (h.msg_id >= static_cast<uint8_t>(rigfw::MessageId::ota_start) &&
-                               h.msg_id <= static_cast<uint8_t>(rigfw::MessageId::ota_rollback));
-    return frame + wire_time_us(frame_wire_bytes(answer)) + config_.turnaround_us + (writes_flash ? config_.flash_stall_us : 0);
+                              id == rigfw::MessageId::ota_start || id == rigfw::MessageId::ota_chunk ||
+                              id == rigfw::MessageId::ota_finish || id == rigfw::MessageId::ota_confirm ||
+                              id == rigfw::MessageId::ota_rollback;
+    return frame + wire_time_us(frame_wire_bytes(answer)) + config_.turnaround_us +
+           (writes_flash && with_flash_stall ? config_.flash_stall_us : 0);
   }
 
   // a relayed frame is waiting and its slot ends before the next cycle begins

@@ -129,7 +129,7 @@ TEST_CASE("main board: the host reads and writes a leg board's parameters throug
   CHECK(r.main->counts().route_refused == 0);
 }
 
-TEST_CASE("main board: a stop while a routed exchange of the largest frames is under way waits for it, and no longer") {
+TEST_CASE("main board: while boards run, a stop behind the longest routed exchange allowed still lands within a joint's period") {
   Robot r;
   Host h(r);
   const std::size_t main = h.add(rigfw::main_board_address);
@@ -139,22 +139,34 @@ TEST_CASE("main board: a stop while a routed exchange of the largest frames is u
   REQUIRE(h.greet(joint) == LinkResult::greeted);
   r.run_for(30'000);
   REQUIRE(r.any_motor_on());
-  // a 240-byte ping to the joint, and the stop as soon as the ping's slot has begun on its bus
-  std::uint8_t wire[rigfw::max_wire_bytes];
+  // a 240-byte ping would hold the bus 5.2 ms: refused while the boards run, never answered
   const std::vector<std::uint8_t> big(rigfw::max_payload_bytes, 0x55);
-  h.write(wire, h.ends[joint].request(MessageId::ping, big.data(), static_cast<std::uint8_t>(big.size()), true, wire));
+  CHECK(h.ask(joint, MessageId::ping, big).first == LinkResult::none);
+  h.ends[joint].give_up();
+  CHECK(r.main->bus(3).counts().route_too_long >= 1);
+  // the longest ping allowed: its slot (frame, echo, turnaround) within running_slot_max_us
+  std::size_t len = rigfw::max_payload_bytes;
+  while ((2 * mainboard::frame_wire_bytes(len) * 10 + r.config.bus.turnaround_us) > r.config.bus.running_slot_max_us) --len;
+  const std::vector<std::uint8_t> allowed(len, 0x55);
+  std::uint8_t wire[rigfw::max_wire_bytes];
+  h.write(wire, h.ends[joint].request(MessageId::ping, allowed.data(), static_cast<std::uint8_t>(allowed.size()), true, wire));
+  // the stop as soon as that ping's slot has begun on its bus
   const std::uint32_t routed_before = r.main->bus(3).counts().routed;
   while (r.main->bus(3).counts().routed == routed_before) r.step();
   h.broadcast_stop(main);
   const std::uint32_t at = r.now_us;
   while (r.any_motor_on() && r.now_us - at < 20'000) r.step();
   const std::uint32_t took = r.now_us - at;
-  // the ping's slot (its frame, its echo, the turnaround), then the stop's frame
-  const std::uint32_t slot = static_cast<std::uint32_t>(2 * mainboard::frame_wire_bytes(rigfw::max_payload_bytes) * 10) + r.config.bus.turnaround_us;
-  const std::uint32_t bound = slot + static_cast<std::uint32_t>(mainboard::frame_wire_bytes(0) * 10) + 20;
+  const std::uint32_t bound = r.config.bus.running_slot_max_us + static_cast<std::uint32_t>(mainboard::frame_wire_bytes(0) * 10) + 20;
   CHECK(took <= bound);
-  CHECK(took > slot / 2); // it did wait for the exchange
+  CHECK(took > r.config.bus.running_slot_max_us / 2); // it did wait for the exchange
+  CHECK(bound < joint::Config<float>{}.period_us);
   CHECK_FALSE(r.any_motor_on());
   CHECK(r.leg[3]->bus.collisions() == 0);
-  MESSAGE("a stop behind a 240-byte routed ping: all motors at 0 V " << took << " us after it reached the main board (bound " << bound << " us)");
+  // stopped, the boards take the long ping
+  r.run_for(20'000);
+  CHECK(h.ask(joint, MessageId::ping, big).first == LinkResult::done);
+  CHECK(h.payload == big);
+  MESSAGE("a stop behind a " << len << "-byte routed ping (the longest allowed while boards run): all motors at 0 V " << took
+                             << " us after it reached the main board (bound " << bound << " us)");
 }
