@@ -7,7 +7,8 @@
 //   joint_reference      mode run: follow it; mode hold: hold where the last reference put it;
 //                        either starts an IDLE joint (the main board sequences its joints), which
 //                        enters RUNNING holding where it is and follows the next reference. Mode
-//                        low_power changes nothing yet. Answered with the joint's state (the poll
+//                        low_power changes nothing yet. Every reference feeds the watchdog, hold
+//                        and low power included. Answered with the joint's state (the poll
 //                        of the leg's schedule: reference out, state back); a reference for
 //                        another joint than this board's identity is refused (bad_payload)
 //   emergency_stop       EMERGENCY, the motor off at once, latched until a reset
