@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
   bus-send -p 16c0:0483 --text state --json         ask the board on that USB id for its state
   bus-send -p board --crc script run.txt            a script, every line checked by CRC-8
   printf 'start\nexpect state running within 5\n' | bus-send -p tcp:127.0.0.1:5000 script -
+  bus-send -p robot ping main leg2.joint1            the wheel-legged robot's boards (sim-run wheel-leg --serve robot)
+  bus-send -p robot param get 'leg*.joint0.kp'       a parameter of every hip board
+  bus-send -p robot estop; bus-send -p robot param set leg0.joint1.k_integral -900
+  bus-send -p robot stream twist twists.csv          t, v, vn, omega rows driven at their t by the main board
 exit status: 0 ok, 1 the board did not answer or refused (a script's expect failed), 2 usage,
 65 bad script, 66 no such port, 74 I/O error)");
     app.fallthrough();
@@ -42,6 +46,22 @@ exit status: 0 ok, 1 the board did not answer or refused (a script's expect fail
         ->check(rig::cli::one_of({"none", "hardware", "software"}))->capture_default_str();
     app.add_option("--dtr", dtr, "set a tty's DTR on or off (default: left as it is; dropping it resets many boards)")
         ->check(rig::cli::one_of({"on", "off"}));
+    app.add_option("--lead", o.lead_s, "stream: send rows this many seconds ahead of the main board's clock")
+        ->check(rig::cli::number_between(0.01, 0.25))->capture_default_str();
+    // the wheel-legged robot's boards (rig/bus/board_commands.hpp)
+    const auto board = [&](const char* name, const char* what, const char* args_help, bool needs_args) {
+      auto* sub = app.add_subcommand(name, what);
+      auto* a = sub->add_option("args", o.args, args_help);
+      if (needs_args) a->required();
+      sub->callback([&o, name] { o.command = name; });
+      return sub;
+    };
+    board("ping", "ping boards of the wheel-legged robot: main, leg<l>.joint<j>, or a pattern ('leg*.joint0')", "BOARD...", true);
+    board("identity", "each board's leg, joint, firmware version and schema hash", "BOARD...", true);
+    board("estop", "the emergency stop: every board's motors off at its next tick", "", false);
+    board("reset", "clear a board's latched fault (the robot stays stopped)", "BOARD...", true);
+    board("param", "a board's parameters: get BOARD.NAME, set BOARD.NAME VALUE, save BOARD, list BOARD", "get|set|save|list ARGS", true);
+    board("stream", "stream twist [FILE]: a t, v, vn, omega table as timed body twists to the main board", "twist [FILE]", true);
     auto* script = app.add_subcommand("script", "run a script: one step a line (start, stop, reset, state, wait S, expect FIELD VALUE [±TOL] [within S])");
     script->add_option("file", o.script, "the script; - for standard input")->required();
     rig::cli::parse(app, argc, argv);

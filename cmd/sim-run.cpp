@@ -17,6 +17,7 @@
 #include "rig/sim/sim_run_airsat.hpp"
 #include "rig/sim/summarize.hpp"
 #include "rig/sim/wheel_leg_run.hpp"
+#include "rig/sim/wheel_leg_serve.hpp"
 
 namespace {
 
@@ -92,13 +93,14 @@ struct WheelLegFlags {
 };
 
 // sim-run wheel-leg's flags: the wheel-legged robot with its boards (rig/sim/wheel_leg_run.hpp)
-CLI::App* add_wheel_leg(CLI::App& app, rig::sim::WheelLegRunOptions& o, WheelLegFlags& f) {
+CLI::App* add_wheel_leg(CLI::App& app, rig::sim::WheelLegRunOptions& o, WheelLegFlags& f, rig::sim::ServeOptions& serve, std::string& pace) {
   auto* wl = app.add_subcommand("wheel-leg", "the wheel-legged robot of the legged-wheeled paper: joint, hip/wheel and main boards in the loop");
   wl->footer(
       "Examples:\n"
       "  sim-run wheel-leg --path line --from 0,0 --to 4,1 --summary line.json > line.csv\n"
       "  sim-run wheel-leg --path arc --through 0,0 0.75,-0.2077 2,0.5 -o arc.csv\n"
       "  sim-run wheel-leg --path line --to 4,1 --scenario wheel-leg-push --set scenario.events.0.duration_s=0.3 --summary s.json > l.csv\n"
+      "  sim-run wheel-leg --serve robot > served.csv &   (then: bus-send -p robot ping main; bus-send -p robot stream twist t.csv)\n"
       "See sim-run(1); exit status: 0 ok, 1 diverged, 2 usage, 65 bad input, 66 missing file, 74 I/O error");
   // the path, and where the robot starts on it
   wl->add_option("--path", o.path, "track a path (section 2.6): line (--from, --to) or arc (--through); without it, a twist table");
@@ -115,6 +117,13 @@ CLI::App* add_wheel_leg(CLI::App& app, rig::sim::WheelLegRunOptions& o, WheelLeg
   wl->add_option("twists", o.input, "without --path: a body-twist table (t, v, vn, omega) or a gen-trajectory pose trajectory; - for stdin")
       ->capture_default_str();
   rig::cli::add_precision_option(*wl, o.precision);
+  // the emulated robot
+  wl->add_option("--serve", serve.port, "emulate the robot's boards: the main board's USB line on a pty linked as PORT (pty: no link) or on tcp:HOST:PORT")
+      ->type_name("PORT");
+  wl->add_option("--pace", pace, "with --serve: emulated time paced to the wall clock (real), by a factor, or unpaced (none)")->capture_default_str();
+  wl->add_option("--idle-exit", serve.idle_exit_s, "with --serve: end after S wall-clock seconds without a byte from the host (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  wl->add_option("--max-time", serve.max_time_s, "with --serve: end at S seconds of emulated time (0: never)")->check(CLI::NonNegativeNumber);
   return wl;
 }
 
@@ -184,7 +193,9 @@ int main(int argc, char** argv) {
     CLI::App* joint = add_joint(app, joint_options);
     rig::sim::WheelLegRunOptions wheel_leg;
     WheelLegFlags wheel_leg_flags;
-    CLI::App* wheel_leg_app = add_wheel_leg(app, wheel_leg, wheel_leg_flags);
+    rig::sim::ServeOptions wheel_leg_serve;
+    std::string wheel_leg_pace = "real";
+    CLI::App* wheel_leg_app = add_wheel_leg(app, wheel_leg, wheel_leg_flags, wheel_leg_serve, wheel_leg_pace);
     rig::sim::SummarizeOptions summarize_options;
     CLI::App* summarize = add_summarize(app, summarize_options);
     rig::cli::parse(app, argc, argv);
@@ -202,6 +213,17 @@ int main(int argc, char** argv) {
     if (joint->parsed()) return rig::sim::sim_run_joint(joint_options, streams);
     if (summarize->parsed()) return rig::sim::sim_run_summarize(summarize_options, streams);
     if (wheel_leg_app->parsed()) {
+      const bool served = !wheel_leg_serve.port.empty();
+      for (const char* flag : {"--pace", "--idle-exit", "--max-time"})
+        if (!served && wheel_leg_app->count(flag) > 0) rig::fail_usage(fmt::format("{}: only with --serve", flag));
+      if (served) {
+        for (const char* flag : {"--path", "--from", "--to", "--through", "--scenario", "twists"})
+          if (wheel_leg_app->count(flag) > 0)
+            rig::fail_usage(fmt::format("--serve: the host commands the emulated robot; {} is for a run in-process", flag));
+        wheel_leg_serve.pace = rig::sim::parse_pace(wheel_leg_pace);
+        wheel_leg_options(wheel_leg_flags, wheel_leg);
+        return rig::sim::run_served_wheel_leg(wheel_leg, wheel_leg_serve, streams);
+      }
       wheel_leg_options(wheel_leg_flags, wheel_leg);
       return rig::sim::sim_run_wheel_leg(wheel_leg, streams);
     }

@@ -2,7 +2,9 @@
 // What the main board answers the host on its USB link (rigfw/link_endpoint.hpp admits each
 // request once): ping (pong, the payload echoed), keep_alive, identity_get (leg and joint 255: not
 // a leg board), body_twist (the twist it drives from now on: mainboard_app.hpp's start_twist; a
-// value that is not finite refused, bad_payload), the
+// value that is not finite refused, bad_payload), twist_stream (a row of timed twists,
+// mainboard/twist_stream.hpp: answered with the stream's state; a full queue refused, queue_full,
+// for the host to send again; a row out of order or not finite, bad_payload), the
 // emergency stop (the robot stops; mainboard/main_board.hpp also stops every leg bus's boards) and
 // reset (the latched fault stop cleared; the robot stays stopped). Anything else: not_supported.
 // Frames for the leg boards never come here: main_board.hpp routes them.
@@ -10,6 +12,7 @@
 #include <string.h>
 
 #include "mainboard/mainboard_app.hpp"
+#include "mainboard/twist_stream.hpp"
 #include "rigfw/leg_board_link.hpp"
 #include "rigfw/link_endpoint.hpp"
 #include "rigfw/ota_image.hpp"
@@ -23,7 +26,13 @@ inline constexpr uint8_t not_a_leg_board = 255;
 template <class S>
 class HostLink final : public rigfw::LinkHandler {
  public:
-  HostLink(App<S>& app, rigfw::OtaVersion firmware) : app_(app), firmware_(firmware) {}
+  HostLink(App<S>& app, TwistStream<S>& stream, rigfw::OtaVersion firmware) : app_(app), stream_(stream), firmware_(firmware) {}
+
+  //! The board's clock now and the app's next tick, for the next requests (twist_stream's).
+  void set_clock(uint32_t now_us, uint32_t next_tick_us) {
+    now_us_ = now_us;
+    next_tick_us_ = next_tick_us;
+  }
 
   rigfw::LinkAnswer handle(rigfw::MessageId id, const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) override {
     using rigfw::MessageId;
@@ -40,15 +49,33 @@ class HostLink final : public rigfw::LinkHandler {
         // a twist that is not a number, or infinite, would reach every wheel's reference
         const rigfw::BodyTwist<S> t = twist(payload);
         if (!finite(t.v) || !finite(t.vn) || !finite(t.omega)) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
-        if (!repeat) app_.start_twist(t);
+        if (!repeat) {
+          stream_.cancel();
+          app_.start_twist(t);
+        }
         return a;
       }
-      case MessageId::emergency_stop: app_.stop(); return a;
+      case MessageId::twist_stream: return stream_row(payload, repeat, reply);
+      case MessageId::emergency_stop:
+        stream_.cancel();
+        app_.stop();
+        return a;
       case MessageId::reset:
-        if (!repeat) app_.reset();
+        if (!repeat) {
+          stream_.cancel();
+          app_.reset();
+        }
         return a;
       default: return rigfw::link_refusal(rigfw::Fault::not_supported, 0);
     }
+  }
+
+  //! twist_stream_state's payload: the stream's clock now, its room, its late rows.
+  static uint8_t put_stream_state(uint8_t* reply, int32_t stream_time_us, uint8_t free, uint16_t late) {
+    rigfw::detail::put_u32(reply, static_cast<uint32_t>(stream_time_us));
+    reply[4] = free;
+    rigfw::detail::put_u16(reply + 5, late);
+    return 7;
   }
 
   //! False for NaN and the infinities (x - x is NaN for both).
@@ -61,8 +88,23 @@ class HostLink final : public rigfw::LinkHandler {
   }
 
  private:
+  rigfw::LinkAnswer stream_row(const uint8_t* payload, bool repeat, uint8_t* reply) {
+    const rigfw::BodyTwist<S> t = twist(payload + 4);
+    if (!finite(t.v) || !finite(t.vn) || !finite(t.omega)) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
+    if (!repeat) {
+      using Take = typename TwistStream<S>::Take;
+      const Take took = stream_.push(now_us_, next_tick_us_, rigfw::detail::get_u32(payload), t, payload[16]);
+      if (took == Take::full) return rigfw::link_refusal(rigfw::Fault::queue_full, TwistStream<S>::capacity);
+      if (took != Take::taken) return rigfw::link_refusal(rigfw::Fault::bad_payload, static_cast<uint8_t>(took));
+    }
+    return rigfw::link_data(rigfw::MessageId::twist_stream_state,
+                            put_stream_state(reply, stream_.stream_time_us(now_us_), stream_.free(), stream_.late()));
+  }
+
   App<S>& app_;
+  TwistStream<S>& stream_;
   rigfw::OtaVersion firmware_;
+  uint32_t now_us_ = 0, next_tick_us_ = 0;
 };
 
 } // namespace mainboard

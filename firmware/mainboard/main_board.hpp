@@ -9,7 +9,8 @@
 //     to that bus; one to a single board is routed as any request;
 //   - the host watchdog: once the host has a session, a host silent for host_timeout_us stops the
 //     robot (mainboard_app.hpp's stop: the wheels stop, the hips hold) until its next command;
-//   - the app's tick every period: the legs' last states in, the references out to the buses;
+//   - the app's tick every period: the twist stream's row for it (mainboard/twist_stream.hpp),
+//     the legs' last states in, the references out to the buses;
 //   - the four buses' schedules.
 // Units: the clock in microseconds (wrap-safe differences).
 #include <stddef.h>
@@ -44,7 +45,7 @@ template <class S>
 class MainBoard {
  public:
   MainBoard(const Config<S>& app_config, const MainBoardConfig& config, uint16_t session, rigfw::OtaVersion firmware)
-      : config_(config), app_(app_config), handler_(app_, firmware), endpoint_(rigfw::main_board_address, session),
+      : config_(config), app_(app_config), handler_(app_, stream_, firmware), endpoint_(rigfw::main_board_address, session),
         buses_{{0, config.bus, session}, {1, config.bus, session}, {2, config.bus, session}, {3, config.bus, session}} {}
 
   //! The main board's HELLO to the host, once at start (the USB link is a line of its own).
@@ -70,6 +71,9 @@ class MainBoard {
   [[nodiscard]] const LegBusMaster<S>& bus(uint8_t leg) const { return buses_[leg]; }
   [[nodiscard]] const HostLineCounts& counts() const { return counts_; }
   [[nodiscard]] const rigfw::LinkEndpoint& endpoint() const { return endpoint_; }
+  [[nodiscard]] const TwistStream<S>& twist_stream() const { return stream_; }
+  //! When the app ticks next.
+  [[nodiscard]] uint32_t next_tick_us() const { return last_tick_us_ + period_us(); }
 
  private:
   [[nodiscard]] uint32_t period_us() const { return static_cast<uint32_t>(app_.config().period_s * S(1e6) + S(0.5)); }
@@ -77,6 +81,11 @@ class MainBoard {
   void tick(uint32_t now_us) {
     ticked_ = true;
     last_tick_us_ = now_us;
+    if (stream_.active()) {
+      rigfw::BodyTwist<S> w;
+      if (stream_.at_tick(now_us, w)) app_.start_twist(w);
+      else app_.stop();
+    }
     rigfw::LegState<S> states[wheel_leg_count];
     for (uint8_t l = 0; l < wheel_leg_count; ++l) states[l] = buses_[l].states();
     rigfw::LegReference<S> refs[wheel_leg_count];
@@ -107,6 +116,7 @@ class MainBoard {
     const bool stop = h.msg_id == static_cast<uint8_t>(rigfw::MessageId::emergency_stop);
     // the main board's own, and every broadcast
     if (own || everywhere) {
+      handler_.set_clock(now_us, ticked_ ? next_tick_us() : now_us);
       uint8_t wire[rigfw::max_wire_bytes];
       send(host, wire, endpoint_.receive(h, payload, handler_, wire).reply_bytes);
     }
@@ -129,6 +139,7 @@ class MainBoard {
     if (static_cast<uint32_t>(now_us - last_host_us_) <= config_.host_timeout_us) return;
     host_silent_ = true;
     ++counts_.watchdog_stops;
+    stream_.cancel();
     app_.stop();
   }
 
@@ -138,6 +149,7 @@ class MainBoard {
 
   MainBoardConfig config_;
   App<S> app_;
+  TwistStream<S> stream_;
   HostLink<S> handler_;
   rigfw::LinkEndpoint endpoint_;
   rigfw::FrameDecoder decoder_;

@@ -15,6 +15,11 @@
 //   emergency_stop, reset, keep_alive, identity_get: nothing
 //   body_twist       v:f32 vn:f32 omega:f32, the body origin's twist in the body frame (m/s, rad/s)
 //                    the main board drives until the next, a stop or its host watchdog
+//   twist_stream     t_us:u32 v:f32 vn:f32 omega:f32 flags:u8 (1: first, a new stream; 2: last, the
+//                    robot stops after it), a body twist at its time on the stream's clock
+//                    (mainboard/twist_stream.hpp)  ->  twist_stream_state stream_time_us:i32
+//                    free:u8 late:u16 (the main board's stream time now, the rows it has room
+//                    for, the rows that came after their time)
 //   identity         leg:u8 joint:u8 firmware major:u8 minor:u8 patch:u8 schema_hash:u32
 //   identity_set     leg:u8 joint:u8
 //   encoder_calibrate  encoder:u8 (0 link, 1 motor, 255 both)  ->  encoder_offsets link:f32 motor:f32
@@ -33,7 +38,7 @@
 
 namespace rigfw {
 
-inline constexpr uint16_t schema_version = 3; //!< raised with every change to the tables (2: body_twist; 3: the ota messages)
+inline constexpr uint16_t schema_version = 4; //!< raised with every change to the tables (2: body_twist; 3: the ota messages; 4: twist_stream)
 
 //! What a message is for; each purpose owns a fixed range of ids.
 enum class MessageGroup : uint8_t { link = 0, legs = 1, parameters = 2, control = 3, identity = 4, telemetry = 5, ota = 6 };
@@ -72,6 +77,8 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(emergency_stop, 0x30, control, 0, 0)                \
   X(reset, 0x31, control, 0, 0)                         \
   X(body_twist, 0x32, control, 12, 12)                  \
+  X(twist_stream, 0x33, control, 17, 17)                \
+  X(twist_stream_state, 0x34, control, 7, 7)            \
   X(identity_get, 0x40, identity, 0, 0)                 \
   X(identity, 0x41, identity, 9, 9)                     \
   X(identity_set, 0x42, identity, 2, 2)                 \
@@ -103,6 +110,7 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(stale_seq, 0x12)         /* a seq older than the receive window */              \
   X(refused_in_state, 0x20)  /* detail: the board state (rigfw/board_state.hpp) */  \
   X(board_faulted, 0x21)     /* detail: the latched fault (rigfw/leg_fault.hpp) */  \
+  X(queue_full, 0x22)        /* detail: the queue's capacity; sent again later */   \
   X(unknown_parameter, 0x30) /* an index past the store's count */                  \
   X(read_only, 0x31)                                                                \
   X(out_of_range, 0x32)      /* a value outside the parameter's limits */           \

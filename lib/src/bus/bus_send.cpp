@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "rig/bus/airsat_text.hpp"
+#include "rig/bus/board_commands.hpp"
 #include "rig/bus/port_name.hpp"
 #include "rig/bus/text_script.hpp"
 #include "rig/io/error.hpp"
@@ -160,7 +161,14 @@ void write_json_lines(std::ostream& out, const std::vector<Heard>& heard) {
 
 int bus_send(const BusSendOptions& o, const io::Streams& streams) {
   // the request checked whole before the port is opened
-  if (o.text.empty() == o.script.empty()) fail_usage("name one command with --text COMMAND or a script with 'script FILE'");
+  if (!o.command.empty()) {
+    if (!o.text.empty()) fail_usage(fmt::format("--text and {}: name one command", o.command));
+    check_board_command(o);
+    auto transport = open_waiting(o);
+    return board_command(o, *transport, streams);
+  }
+  if (o.text.empty() == o.script.empty())
+    fail_usage("name one command: --text COMMAND (Airsat), a board command (ping, param, stream, ...) or 'script FILE'");
   if (!o.text.empty() && !is_airsat_command(o.text))
     fail_usage(fmt::format("--text: unknown command '{}' (expected start, stop, reset or state)", o.text));
   std::optional<Script> script;

@@ -5,6 +5,8 @@ target_sources(rig PRIVATE
   src/bus/airsat_text.cpp
   src/bus/bus_send.cpp
   src/bus/link_client.cpp
+  src/bus/board_commands.cpp
+  src/bus/board_target.cpp
   src/bus/port_name.cpp
   src/bus/served_port.cpp
   src/bus/text_script.cpp

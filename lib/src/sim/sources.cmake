@@ -4,6 +4,7 @@ target_sources(rig PRIVATE
   src/sim/airsat_columns.cpp
   src/sim/airsat_run.cpp
   src/sim/airsat_serve.cpp
+  src/sim/serve_session.cpp
   src/sim/airsat_stages.cpp
   src/sim/envelope.cpp
   src/sim/gains.cpp
@@ -30,5 +31,7 @@ target_sources(rig PRIVATE
   src/sim/wheel_leg_job.cpp
   src/sim/wheel_leg_joint_gains.cpp
   src/sim/wheel_leg_plant.cpp
+  src/sim/wheel_leg_robot.cpp
   src/sim/wheel_leg_run.cpp
-  src/sim/wheel_leg_scenario.cpp)
+  src/sim/wheel_leg_scenario.cpp
+  src/sim/wheel_leg_serve.cpp)

@@ -92,6 +92,7 @@ constexpr Field<B> board_fields[] = {
     {"hip_period_s", &B::hip_period_s, period},
     {"main_period_s", &B::main_period_s, period},
     {"bus_latency_s", &B::bus_latency_s, {false, 1}},
+    {"leg_bus_baud", &B::leg_bus_baud, {true, 3e6}}, // the SAMD21's SERCOM at 48 MHz tops out at 3 Mbit/s
     // the hip's position loop and the wheel's speed loop
     {"hip_kp_V_per_rad", &B::hip_kp_V_per_rad, gain},
     {"hip_kd_Vs_per_rad", &B::hip_kd_Vs_per_rad, gain},
@@ -189,12 +190,14 @@ WheelLegModel parse_wheel_leg_model(const io::Document& doc) {
   read(contact, contact_fields, m);
 
   const io::Node boards = root.at("boards");
-  boards.keys({"physics_step_s", "joint_period_s", "hip_period_s", "main_period_s", "bus_latency_s", "joint1_design", "joint2_design",
+  boards.keys({"physics_step_s", "joint_period_s", "hip_period_s", "main_period_s", "bus_latency_s", "leg_bus_baud", "joint1_design", "joint2_design",
                "hip_kp_V_per_rad", "hip_kd_Vs_per_rad", "hip_derivative_filter_s", "wheel_kp_Vs_per_rad",
                "wheel_ki_V_per_rad", "wheel_feedforward_Vs_per_rad", "wheel_counts_per_turn"});
   read(boards, board_fields, m.boards);
   m.boards.joint_designs = {marked(boards, "joint1_design").string(), marked(boards, "joint2_design").string()};
   check_periods(boards, m.boards);
+  if (const io::Node baud = boards.at("leg_bus_baud").at("value"); m.boards.leg_bus_baud < 9600 || baud.number() != std::round(baud.number()))
+    baud.refuse("expected a whole number of bits per second from 9600 to 3000000");
 
   const io::Node stance = root.at("stance");
   stance.keys({"height_m"});

@@ -27,6 +27,7 @@
 #include "rig/sim/wheel_leg_plant.hpp"
 #include "righost/hip_host.hpp"
 #include "righost/joint_host.hpp"
+#include "wheel_leg_board_configs.hpp"
 #include "wheel_leg_joint_gains.hpp"
 
 namespace rig::sim {
@@ -347,38 +348,6 @@ struct WheelLegLoop {
   [[nodiscard]] std::span<const Column> columns() const { return wheel_leg_columns; }
 };
 
-// the main board's configuration from the model
-mainboard::Config<double> main_config(const WheelLegModel& m) {
-  mainboard::Config<double> c;
-  c.period_s = m.boards.main_period_s;
-  for (int l = 0; l < legs; ++l) c.leg_position_m[l] = {m.kin.p_leg_body[Leg(l)].x(), m.kin.p_leg_body[Leg(l)].y()};
-  c.wheel_radius_m = m.kin.wheel_radius_m;
-  c.steering.min_rad = m.kin.steer_min_rad;
-  c.steering.max_rad = m.kin.steer_max_rad;
-  const WheelLegTracker& t = m.tracker;
-  c.tracker = {t.speed_mps, t.end_speed_mps, t.line_slow_down_m, t.arc_slow_down_m, t.stop_tolerance_m, t.line_k_lateral,
-               t.line_k_heading, t.arc_k_lateral, t.arc_td_lateral_s, t.arc_k_heading, t.arc_td_heading_s};
-  c.pose_tracker = {t.pose_k_position_1_s, t.pose_k_heading_1_s};
-  // the trackers on the true pose, as the SimTwo model's does
-  c.use_measured_pose = true;
-  return c;
-}
-
-// a hip/wheel board's configuration from the model
-hip::Config<double> hip_config(const WheelLegModel& m) {
-  hip::Config<double> c;
-  const WheelLegBoards& b = m.boards;
-  c.period_us = static_cast<std::uint32_t>(std::llround(b.hip_period_s * 1e6));
-  c.supply_V = m.supply_V;
-  c.hip_pid = {b.hip_kp_V_per_rad, 0, b.hip_kd_Vs_per_rad, b.hip_derivative_filter_s, -m.supply_V, m.supply_V, 0};
-  c.hip_rate_max_rad_s = m.kin.steer_rate_max_rad_s;
-  c.hip_limit_rad = std::max(-m.kin.steer_min_rad, m.kin.steer_max_rad) + 0.26;
-  c.wheel_pid = {b.wheel_kp_Vs_per_rad, b.wheel_ki_V_per_rad, 0, 0, -m.supply_V, m.supply_V, 0};
-  c.wheel_feedforward_V_s = b.wheel_feedforward_Vs_per_rad;
-  c.wheel_counts_per_turn = b.wheel_counts_per_turn;
-  return c;
-}
-
 } // namespace
 
 double wheel_leg_nominal_time(const WheelLegTracker& t, double length_m, double slow_down_m) {
@@ -448,7 +417,7 @@ WheelLegSummary run_wheel_leg(const WheelLegModel& m, const WheelLegScenario& sc
   jc.period_us = static_cast<std::uint32_t>(std::llround(m.boards.joint_period_s * 1e6));
   jc.supply_V = m.supply_V;
   jc.spring_extension_max_rad = m.spring_extension_max_rad;
-  const hip::Config<double> hc = hip_config(m);
+  const hip::Config<double> hc = hip_board_config<double>(m);
   for (int l = 0; l < legs; ++l) {
     for (int j = 0; j < wheel_leg_joints; ++j) {
       const double theta = j == 0 ? stance[Leg(l)].theta1_rad : stance[Leg(l)].theta2_rad;
@@ -463,7 +432,7 @@ WheelLegSummary run_wheel_leg(const WheelLegModel& m, const WheelLegScenario& sc
     h.host.wheel_encoder.counts_per_turn = m.boards.wheel_counts_per_turn;
     h.app.emplace(hc);
   }
-  s->main.emplace(main_config(m));
+  s->main.emplace(main_board_config<double>(m));
   s->main->set_pose({settings.x0_m, settings.y0_m, settings.theta0_rad});
   if (command.kind == WheelLegCommand::Kind::line) s->main->start_line(p(0), p(1));
   if (command.kind == WheelLegCommand::Kind::arc) s->main->start_arc(p(0), p(1), p(2));

@@ -2,6 +2,7 @@
 // bus-send as one library call (man/man1/bus-send.1): a one-shot text command or a script to a
 // board on a port, and the board's lines back as text or JSON.
 #include <string>
+#include <vector>
 
 #include "rig/bus/transport.hpp"
 #include "rig/io/streams.hpp"
@@ -19,6 +20,9 @@ struct BusSendOptions {
   bool json = false;          //!< --json: the lines as a rig.bus-send/1 document
   std::string text;           //!< --text COMMAND: one command
   std::string script;         //!< script FILE, "-" for standard input
+  std::string command;        //!< a board command (rig/bus/board_commands.hpp): ping, identity, estop, reset, param, stream
+  std::vector<std::string> args; //!< its arguments
+  double lead_s = 0.15;       //!< stream: rows go this far ahead of the main board's clock (under its 300 ms watchdog)
 };
 
 //! Runs bus-send; returns 0. Usage 2, a bad script 65 (before the port is opened), no port 66, the

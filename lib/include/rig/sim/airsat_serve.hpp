@@ -5,19 +5,12 @@
 #include <string>
 
 #include "rig/io/streams.hpp"
+#include "rig/sim/serve.hpp"
 #include "rig/sim/sim_run_airsat.hpp"
 
 namespace rig::sim {
 
-//! How the emulation serves.
-struct AirsatServeOptions {
-  std::string port;  //!< a path for the pty's link, "pty" for none, or tcp:HOST:PORT
-  double pace = 1;   //!< emulated seconds per wall second; 0: unpaced (see run_served_airsat)
-  double idle_exit_s = 0; //!< end after this many wall-clock seconds without a byte from the host; 0: never
-};
-
-//! Parses --pace: "real" (1), "none" (0) or a positive factor; a usage error otherwise.
-double parse_pace(const std::string& text);
+using AirsatServeOptions = ServeOptions;
 
 //! Serves until SIGINT or SIGTERM, the host's silence for idle_exit_s, or the run's time limit
 //! (--max-time, emulated); then writes the

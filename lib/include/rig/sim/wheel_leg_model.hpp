@@ -26,6 +26,7 @@ struct WheelLegBoards {
   double hip_period_s = 0.01;        //!< the hip/wheel boards
   double main_period_s = 0.04;       //!< the main board (the tracker's period)
   double bus_latency_s = 0.01;       //!< from the main board's sending to the leg's boards' taking a reference
+  double leg_bus_baud = 1e6;         //!< the leg buses' baud (sim-run wheel-leg --serve emulates them at it)
   //! The rig.design/1 each spring joint's boards take their LQI from: joint 1's (the upper joint,
   //! joint1-lqi) and joint 2's (the lower, joint2-lqi).
   std::array<std::string, 2> joint_designs;
