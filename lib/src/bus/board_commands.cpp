@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <optional>
 #include <thread>
@@ -220,8 +221,10 @@ bool is_board_command(const std::string& command) {
 
 void check_board_command(const BusSendOptions& o) {
   if (o.command == "estop") require_args(o, 0, 0, "no arguments (the stop goes to every board)");
-  else if (o.command == "ping" || o.command == "identity" || o.command == "reset") require_args(o, 1, 64, "BOARD... (main, leg2.joint1, 'leg*.joint0')");
-  else if (o.command == "stream") {
+  else if (o.command == "ping" || o.command == "identity" || o.command == "reset") {
+    require_args(o, 1, 64, "BOARD... (main, leg2.joint1, 'leg*.joint0')");
+    (void)all_targets(o.args);
+  } else if (o.command == "stream") {
     require_args(o, 1, 2, "twist [FILE] (t, v, vn, omega rows; - or none for stdin)");
     if (o.args[0] != "twist") fail_usage(fmt::format("stream {}: expected twist (body twists to the main board)", o.args[0]));
   } else if (o.command == "param") {
@@ -238,17 +241,17 @@ void check_board_command(const BusSendOptions& o) {
       if (end != o.args[2].c_str() + o.args[2].size() || o.args[2].empty() || !std::isfinite(v))
         fail_usage(fmt::format("param set: '{}' is not a finite number", o.args[2]));
     }
-  } else {
-    for (const auto& t : o.args) (void)board_targets(t);
   }
 }
 
-int board_command(const BusSendOptions& o, Transport& link, const io::Streams& streams) {
-  // a table streamed is read whole and checked before the first frame
+int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<Transport>()>& open, const io::Streams& streams) {
+  check_board_command(o);
+  // a table streamed is read whole and checked before the port is opened
   std::vector<TwistRow> rows;
   if (o.command == "stream") rows = read_twist_table(o.args.size() > 1 ? o.args[1] : "-", streams.in, 50'000);
 
-  Boards boards(link, link_options(o));
+  const std::unique_ptr<Transport> link = open();
+  Boards boards(*link, link_options(o));
   std::vector<Answer> answers;
   if (o.command == "ping") {
     for (const auto& t : all_targets(o.args)) {

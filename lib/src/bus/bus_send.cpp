@@ -163,9 +163,7 @@ int bus_send(const BusSendOptions& o, const io::Streams& streams) {
   // the request checked whole before the port is opened
   if (!o.command.empty()) {
     if (!o.text.empty()) fail_usage(fmt::format("--text and {}: name one command", o.command));
-    check_board_command(o);
-    auto transport = open_waiting(o);
-    return board_command(o, *transport, streams);
+    return board_command(o, [&] { return open_waiting(o); }, streams);
   }
   if (o.text.empty() == o.script.empty())
     fail_usage("name one command: --text COMMAND (Airsat), a board command (ping, param, stream, ...) or 'script FILE'");

@@ -11,6 +11,8 @@
 //   stream twist [FILE]          a t, v, vn, omega table as timed body twists to the main board
 //                                (mainboard/twist_stream.hpp), sent ahead of its clock by --lead
 // BOARD is a name or a pattern (rig/bus/board_target.hpp).
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "rig/bus/bus_send.hpp"
@@ -20,10 +22,9 @@ namespace rig::bus {
 
 //! One of the names above.
 bool is_board_command(const std::string& command);
-//! The command's arguments checked before the port is opened (usage errors, 2).
-void check_board_command(const BusSendOptions& options);
-//! Runs it over `link`; writes the answers (text, or JSON with --json) only when all succeeded.
-//! Errors: no answer or a refusal 1, a bad table 65, the table missing 66.
-int board_command(const BusSendOptions& options, Transport& link, const io::Streams& streams);
+//! Checks the command's arguments and reads its table (usage errors 2, a bad table 65, the table
+//! missing 66), then opens the port with `open` and runs it; writes the answers (text, or JSON
+//! with --json) only when all succeeded. No answer or a refusal: 1.
+int board_command(const BusSendOptions& options, const std::function<std::unique_ptr<Transport>()>& open, const io::Streams& streams);
 
 } // namespace rig::bus
