@@ -4,7 +4,8 @@
 // a leg board), body_twist (the twist it drives from now on: mainboard_app.hpp's start_twist; a
 // value that is not finite refused, bad_payload), twist_stream (a row of timed twists,
 // mainboard/twist_stream.hpp: answered with the stream's state; a full queue refused, queue_full,
-// for the host to send again; a row out of order or not finite, bad_payload), the
+// for the host to send again; a row out of order or not finite, bad_payload), telemetry_rate
+// (mainboard/telemetry_record.hpp: the records' period in ms, 0 none), the
 // emergency stop (the robot stops; mainboard/main_board.hpp also stops every leg bus's boards) and
 // reset (the latched fault stop cleared; the robot stays stopped). Anything else: not_supported.
 // Frames for the leg boards never come here: main_board.hpp routes them.
@@ -12,6 +13,7 @@
 #include <string.h>
 
 #include "mainboard/mainboard_app.hpp"
+#include "mainboard/telemetry_record.hpp"
 #include "mainboard/twist_stream.hpp"
 #include "rigfw/leg_board_link.hpp"
 #include "rigfw/link_endpoint.hpp"
@@ -26,7 +28,8 @@ inline constexpr uint8_t not_a_leg_board = 255;
 template <class S>
 class HostLink final : public rigfw::LinkHandler {
  public:
-  HostLink(App<S>& app, TwistStream<S>& stream, rigfw::OtaVersion firmware) : app_(app), stream_(stream), firmware_(firmware) {}
+  HostLink(App<S>& app, TwistStream<S>& stream, TelemetrySchedule& telemetry, rigfw::OtaVersion firmware)
+      : app_(app), stream_(stream), telemetry_(telemetry), firmware_(firmware) {}
 
   //! The board's clock now and the app's next tick, for the next requests (twist_stream's).
   void set_clock(uint32_t now_us, uint32_t next_tick_us) {
@@ -56,6 +59,11 @@ class HostLink final : public rigfw::LinkHandler {
         return a;
       }
       case MessageId::twist_stream: return stream_row(payload, repeat, reply);
+      case MessageId::telemetry_rate:
+        // records every period_ms from the next tick on (mainboard/telemetry_record.hpp); 0 stops them
+        telemetry_.period_ms = static_cast<uint16_t>(payload[0] | payload[1] << 8);
+        telemetry_.seq = 0;
+        return a;
       case MessageId::emergency_stop:
         stream_.cancel();
         app_.stop();
@@ -103,6 +111,7 @@ class HostLink final : public rigfw::LinkHandler {
 
   App<S>& app_;
   TwistStream<S>& stream_;
+  TelemetrySchedule& telemetry_;
   rigfw::OtaVersion firmware_;
   uint32_t now_us_ = 0, next_tick_us_ = 0;
 };

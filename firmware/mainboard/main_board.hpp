@@ -10,7 +10,8 @@
 //   - the host watchdog: once the host has a session, a host silent for host_timeout_us stops the
 //     robot (mainboard_app.hpp's stop: the wheels stop, the hips hold) until its next command;
 //   - the app's tick every period: the twist stream's row for it (mainboard/twist_stream.hpp),
-//     the legs' last states in, the references out to the buses;
+//     the legs' last states in, the references out to the buses, and the telemetry record when
+//     the host asked for one (mainboard/telemetry_record.hpp);
 //   - the four buses' schedules.
 // Units: the clock in microseconds (wrap-safe differences).
 #include <stddef.h>
@@ -45,7 +46,7 @@ template <class S>
 class MainBoard {
  public:
   MainBoard(const Config<S>& app_config, const MainBoardConfig& config, uint16_t session, rigfw::OtaVersion firmware)
-      : config_(config), app_(app_config), handler_(app_, stream_, firmware), endpoint_(rigfw::main_board_address, session),
+      : config_(config), app_(app_config), handler_(app_, stream_, telemetry_, firmware), endpoint_(rigfw::main_board_address, session),
         buses_{{0, config.bus, session}, {1, config.bus, session}, {2, config.bus, session}, {3, config.bus, session}} {}
 
   //! The main board's HELLO to the host, once at start (the USB link is a line of its own).
@@ -59,7 +60,7 @@ class MainBoard {
   void poll(uint32_t now_us, righal::Serial& host, righal::Serial* const (&legs)[wheel_leg_count]) {
     read_host(now_us, host);
     watch_host(now_us);
-    if (!ticked_ || static_cast<uint32_t>(now_us - last_tick_us_) >= period_us()) tick(now_us);
+    if (!ticked_ || static_cast<uint32_t>(now_us - last_tick_us_) >= period_us()) tick(now_us, host);
     uint8_t wire[rigfw::max_wire_bytes];
     for (uint8_t l = 0; l < wheel_leg_count; ++l) {
       buses_[l].poll(now_us, *legs[l]);
@@ -78,7 +79,7 @@ class MainBoard {
  private:
   [[nodiscard]] uint32_t period_us() const { return static_cast<uint32_t>(app_.config().period_s * S(1e6) + S(0.5)); }
 
-  void tick(uint32_t now_us) {
+  void tick(uint32_t now_us, righal::Serial& host) {
     ticked_ = true;
     last_tick_us_ = now_us;
     if (stream_.active()) {
@@ -91,6 +92,37 @@ class MainBoard {
     rigfw::LegReference<S> refs[wheel_leg_count];
     app_.tick(states, nullptr, refs);
     for (uint8_t l = 0; l < wheel_leg_count; ++l) buses_[l].set_references(refs[l]);
+    if (telemetry_.due(now_us)) send_telemetry(now_us, states, host);
+  }
+
+  // the tick's record to the host (mainboard/telemetry_record.hpp), unasked, in the main board's session
+  void send_telemetry(uint32_t now_us, const rigfw::LegState<S> (&states)[wheel_leg_count], righal::Serial& host) {
+    const Telemetry<S>& t = app_.telemetry();
+    TelemetryRecord r;
+    r.board_us = now_us;
+    r.pose[0] = float(t.pose.x_m), r.pose[1] = float(t.pose.y_m), r.pose[2] = float(t.pose.theta_rad);
+    r.twist[0] = float(t.twist_measured.v), r.twist[1] = float(t.twist_measured.vn), r.twist[2] = float(t.twist_measured.omega);
+    r.twist_ref[0] = float(t.twist_ref.v), r.twist_ref[1] = float(t.twist_ref.vn), r.twist_ref[2] = float(t.twist_ref.omega);
+    r.drive = static_cast<uint8_t>(t.drive);
+    r.fault_stop = t.stopped_by_fault ? 1 : 0;
+    for (uint8_t l = 0; l < wheel_leg_count; ++l) {
+      const rigfw::LegState<S>& s = states[l];
+      TelemetryRecord::Leg& o = r.leg[l];
+      o.steer = float(s.hip.hip_rad);
+      o.wheel = float(s.hip.wheel_rad_s * app_.config().wheel_radius_m);
+      o.theta1 = float(s.joint[0].theta_link_rad);
+      o.theta2 = float(s.joint[1].theta_link_rad);
+      o.state[0] = static_cast<uint8_t>(s.hip.state);
+      o.state[1] = static_cast<uint8_t>(s.joint[0].state);
+      o.state[2] = static_cast<uint8_t>(s.joint[1].state);
+      for (uint8_t b = 0; b < 3; ++b) o.at_us[b] = buses_[l].state_time_us(b);
+    }
+    uint8_t payload[telemetry_record_bytes];
+    (void)put_telemetry(payload, r);
+    const rigfw::FrameHeader h{rigfw::wire_version, rigfw::flag_unasked, endpoint_.session(), telemetry_.seq, rigfw::host_address, rigfw::main_board_address,
+                               static_cast<uint8_t>(rigfw::MessageId::telemetry), static_cast<uint8_t>(telemetry_record_bytes)};
+    uint8_t wire[rigfw::max_wire_bytes];
+    send(host, wire, rigfw::encode_frame(h, payload, wire));
   }
 
   void read_host(uint32_t now_us, righal::Serial& host) {
@@ -150,6 +182,7 @@ class MainBoard {
   MainBoardConfig config_;
   App<S> app_;
   TwistStream<S> stream_;
+  TelemetrySchedule telemetry_;
   HostLink<S> handler_;
   rigfw::LinkEndpoint endpoint_;
   rigfw::FrameDecoder decoder_;

@@ -26,7 +26,8 @@ inline constexpr uint8_t frame_delimiter = 0x00;
 //! flags: bits with fixed meanings; the others are sent as 0 and a frame with one set is refused.
 inline constexpr uint8_t flag_ack_wanted = 0x01; //!< the receiver answers with ACK or NACK
 inline constexpr uint8_t flag_retry = 0x02;      //!< a repeat of a frame sent before (same session and seq)
-inline constexpr uint8_t flags_known = flag_ack_wanted | flag_retry;
+inline constexpr uint8_t flag_unasked = 0x04;    //!< sent of the sender's own accord (telemetry): it answers no request
+inline constexpr uint8_t flags_known = flag_ack_wanted | flag_retry | flag_unasked;
 
 //! The header of a frame, as decoded.
 struct FrameHeader {

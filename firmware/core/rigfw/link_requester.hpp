@@ -94,7 +94,7 @@ class LinkRequester {
   //! A good frame from the decoder.
   LinkResponse receive(const FrameHeader& h, const uint8_t* payload) {
     LinkResponse r;
-    if (h.src != peer_ || h.dst != self_) return r;
+    if (h.src != peer_ || h.dst != self_ || (h.flags & flag_unasked) != 0) return r;
     const auto id = static_cast<MessageId>(h.msg_id);
     if (id == MessageId::hello) {
       Hello theirs;

@@ -4,6 +4,7 @@
 #include "rig/bus/board_commands.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -19,6 +20,7 @@
 #include "rig/io/error.hpp"
 #include "rig/io/files.hpp"
 #include "rig/io/json_writer.hpp"
+#include "telemetry_log.hpp"
 #include "rigfw/param_messages.hpp"
 
 namespace rig::bus {
@@ -211,16 +213,61 @@ Answer stream_twist(LinkClient& main, const std::vector<TwistRow>& rows, const B
   return a;
 }
 
+// ---- telemetry ----
+
+volatile std::sig_atomic_t interrupted = 0;
+extern "C" void on_interrupt(int) { interrupted = 1; }
+
+// SIGINT and SIGTERM end a recording at its next read, the log whole
+struct InterruptScope {
+  using Handler = void (*)(int);
+  Handler old_int, old_term;
+  InterruptScope() : old_int(std::signal(SIGINT, on_interrupt)), old_term(std::signal(SIGTERM, on_interrupt)) { interrupted = 0; }
+  ~InterruptScope() {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+};
+
+// the main board's records to `log` from now on
+void start_telemetry(LinkClient& main, TelemetryLog& log, int every_ms) {
+  main.on_unasked([&log](const rigfw::FrameHeader& h, const std::uint8_t* p) { log.frame(h, p); });
+  (void)main.call(MessageId::telemetry_rate, u16(static_cast<std::uint16_t>(every_ms)), "record: telemetry_rate");
+}
+void stop_telemetry(LinkClient& main, TelemetryLog& log, std::ostream& err) {
+  (void)main.call(MessageId::telemetry_rate, u16(0), "record: telemetry_rate 0");
+  main.on_unasked(nullptr);
+  log.finish();
+  err << fmt::format("bus-send: {} telemetry records{}\n", log.rows(), log.missed() > 0 ? fmt::format(", {} lost on the link", log.missed()) : "");
+}
+
+void record(LinkClient& main, const BusSendOptions& o, const io::Streams& streams) {
+  const InterruptScope scope;
+  TelemetryLog log(streams.out, true);
+  start_telemetry(main, log, o.record_every_ms);
+  const auto end = o.duration_s > 0 ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.duration_s))
+                                    : Clock::time_point::max();
+  // keep-alives every 100 ms hold off the main board's watchdog
+  while (interrupted == 0 && Clock::now() < end) {
+    main.listen(std::min<Millis>(Millis(100), std::chrono::duration_cast<Millis>(end - Clock::now()) + Millis(1)));
+    main.send(MessageId::keep_alive, {});
+  }
+  stop_telemetry(main, log, streams.err);
+}
+
 } // namespace
 
 bool is_board_command(const std::string& command) {
-  for (const char* c : {"ping", "identity", "estop", "reset", "param", "stream"})
+  for (const char* c : {"ping", "identity", "estop", "reset", "param", "stream", "record"})
     if (command == c) return true;
   return false;
 }
 
 void check_board_command(const BusSendOptions& o) {
-  if (o.command == "estop") require_args(o, 0, 0, "no arguments (the stop goes to every board)");
+  if (o.command == "estop" || o.command == "record") require_args(o, 0, 0, "no arguments");
+  if (o.command != "stream" && !o.record_file.empty()) fail_usage("--record: only with stream");
   else if (o.command == "ping" || o.command == "identity" || o.command == "reset") {
     require_args(o, 1, 64, "BOARD... (main, leg2.joint1, 'leg*.joint0')");
     (void)all_targets(o.args);
@@ -312,7 +359,20 @@ int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<T
       }
     }
   } else if (o.command == "stream") {
-    answers.push_back(stream_twist(boards[{"main", rigfw::main_board_address}], rows, o, streams.err));
+    LinkClient& main = boards[{"main", rigfw::main_board_address}];
+    if (o.record_file.empty()) {
+      answers.push_back(stream_twist(main, rows, o, streams.err));
+    } else {
+      io::Output out(o.record_file, streams.out);
+      TelemetryLog log(out.stream(), false);
+      start_telemetry(main, log, o.record_every_ms);
+      answers.push_back(stream_twist(main, rows, o, streams.err));
+      stop_telemetry(main, log, streams.err);
+      out.commit();
+    }
+  } else if (o.command == "record") {
+    record(boards[{"main", rigfw::main_board_address}], o, streams);
+    return 0;
   }
 
   if (o.json) {

@@ -21,28 +21,32 @@ void LinkClient::write_frame(const std::uint8_t* wire, std::size_t n) {
   ++counters_.attempts;
 }
 
+std::size_t LinkClient::next_bytes(std::span<char> buffer, std::chrono::steady_clock::time_point deadline) {
+  // what is left of the last read first, then what arrives before the deadline
+  if (!pending_.empty()) {
+    const std::size_t n = std::min(pending_.size(), buffer.size());
+    std::copy(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n), buffer.begin());
+    pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+    return n;
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (now >= deadline) return 0;
+  return link_.read_some(buffer, std::chrono::duration_cast<Millis>(deadline - now) + Millis(1));
+}
+
 LinkResult LinkClient::await(LinkReply* reply, rigfw::Fault* fault, std::uint8_t* detail) {
   using Clock = std::chrono::steady_clock;
   const auto deadline = Clock::now() + options_.timeout;
   char buffer[512];
   for (;;) {
-    // what is left of the last read first, then what arrives before the deadline
-    std::size_t n = 0;
-    if (!pending_.empty()) {
-      n = std::min(pending_.size(), sizeof buffer);
-      std::copy(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n), buffer);
-      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
-    } else {
-      const auto now = Clock::now();
-      if (now >= deadline) return LinkResult::none;
-      n = link_.read_some(buffer, std::chrono::duration_cast<Millis>(deadline - now) + Millis(1));
-      if (n == 0) return LinkResult::none;
-    }
+    const std::size_t n = next_bytes(buffer, deadline);
+    if (n == 0) return LinkResult::none;
     for (std::size_t k = 0; k < n; ++k) {
       if (decoder_.push(static_cast<std::uint8_t>(buffer[k])) != rigfw::FrameStatus::ok) continue;
       const rigfw::LinkResponse r = end_.receive(decoder_.header(), decoder_.payload());
       if (r.result == LinkResult::none) {
-        ++counters_.ignored;
+        if (unasked_) unasked_(decoder_.header(), decoder_.payload());
+        else ++counters_.ignored;
         continue;
       }
       pending_.insert(pending_.begin(), buffer + k + 1, buffer + n);
@@ -120,6 +124,21 @@ LinkReply LinkClient::call(rigfw::MessageId id, std::span<const std::uint8_t> pa
   end_.give_up();
   throw Error(Exit::failed, fmt::format("{}: no answer from the board at {} ({} attempts, {} ms each; it may have been executed, once)", what, link_.name(),
                                         options_.attempts, options_.timeout.count()));
+}
+
+void LinkClient::listen(Millis duration) {
+  using Clock = std::chrono::steady_clock;
+  const auto end = Clock::now() + duration;
+  char buffer[512];
+  while (Clock::now() < end) {
+    const std::size_t n = next_bytes(buffer, end);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (decoder_.push(static_cast<std::uint8_t>(buffer[k])) != rigfw::FrameStatus::ok) continue;
+      const rigfw::LinkResponse r = end_.receive(decoder_.header(), decoder_.payload());
+      if (r.result != LinkResult::none) ++counters_.ignored; // an answer nothing waits for
+      else if (unasked_) unasked_(decoder_.header(), decoder_.payload());
+    }
+  }
 }
 
 void LinkClient::send(rigfw::MessageId id, std::span<const std::uint8_t> payload) {

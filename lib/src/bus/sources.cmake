@@ -9,5 +9,6 @@ target_sources(rig PRIVATE
   src/bus/board_target.cpp
   src/bus/port_name.cpp
   src/bus/served_port.cpp
+  src/bus/telemetry_log.cpp
   src/bus/text_script.cpp
   src/bus/transport.cpp)

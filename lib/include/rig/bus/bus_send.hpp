@@ -22,6 +22,9 @@ struct BusSendOptions {
   std::string script;         //!< script FILE, "-" for standard input
   std::string command;        //!< a board command (rig/bus/board_commands.hpp): ping, identity, estop, reset, param, stream
   std::vector<std::string> args; //!< its arguments
+  double duration_s = 0;      //!< record: how long (wall clock); 0: until SIGINT or SIGTERM
+  int record_every_ms = 40;   //!< record: a telemetry record this often (the main board's tick: 40 ms)
+  std::string record_file;    //!< stream --record FILE: the telemetry while streaming, as record writes it
   double lead_s = 0.15;       //!< stream: rows go this far ahead of the main board's clock (under its 300 ms watchdog)
 };
 

@@ -4,7 +4,9 @@
 // timeout with the same session and seq, a bounded number of times. A board that stays silent,
 // refuses, or restarts while a request waits is an error (exit 1) that says which; a request the
 // restarted board never saw is sent again once, after greeting it anew. Not thread-safe.
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -49,6 +51,10 @@ class LinkClient {
   LinkReply call(rigfw::MessageId id, std::span<const std::uint8_t> payload, const std::string& what);
   //! A request to the peer sent once, not answered (a streamed reference).
   void send(rigfw::MessageId id, std::span<const std::uint8_t> payload);
+  //! Good frames that answer no request (a board's telemetry) go to `handler` from now on.
+  void on_unasked(std::function<void(const rigfw::FrameHeader&, const std::uint8_t*)> handler) { unasked_ = std::move(handler); }
+  //! Reads what arrives for `duration`, the frames to on_unasked's handler.
+  void listen(Millis duration);
 
   [[nodiscard]] const LinkCounters& counters() const { return counters_; }
   [[nodiscard]] const rigfw::LinkRequester& requester() const { return end_; }
@@ -57,6 +63,8 @@ class LinkClient {
   // the responses to what arrives within the timeout, until one concerns the waiting request
   rigfw::LinkResult await(LinkReply* reply, rigfw::Fault* fault, std::uint8_t* detail);
   void write_frame(const std::uint8_t* wire, std::size_t n);
+  // bytes left from the last read, else what arrives before `deadline` (0: none came)
+  std::size_t next_bytes(std::span<char> buffer, std::chrono::steady_clock::time_point deadline);
 
   Transport& link_;
   LinkOptions options_;
@@ -64,6 +72,7 @@ class LinkClient {
   rigfw::FrameDecoder decoder_;
   std::vector<char> pending_; // bytes read but not yet decoded (after a frame that ended a wait)
   LinkCounters counters_;
+  std::function<void(const rigfw::FrameHeader&, const std::uint8_t*)> unasked_;
 };
 
 //! A session for a new host run: never 0, and unlikely to be the previous run's (from the clock).
