@@ -47,6 +47,8 @@ exit status: 0 ok, 1 the board did not answer or refused (a script's expect fail
         ->check(rig::cli::one_of({"none", "hardware", "software"}))->capture_default_str();
     app.add_option("--dtr", dtr, "set a tty's DTR on or off (default: left as it is; dropping it resets many boards)")
         ->check(rig::cli::one_of({"on", "off"}));
+    app.add_option("--stats", o.stats_file, "board commands: round-trip times per board, hop and leg bus (p50, p90, p99, max, histogram) as JSON to FILE")
+        ->type_name("FILE");
     app.add_option("--lead", o.lead_s, "stream: send rows this many seconds ahead of the main board's clock")
         ->check(rig::cli::number_between(0.01, 0.25))->capture_default_str();
     // the wheel-legged robot's boards (rig/bus/board_commands.hpp)

@@ -3,6 +3,7 @@
 // for a leg board; every answer gathered before the first byte of output.
 #include "rig/bus/board_commands.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -59,14 +60,66 @@ class Boards {
   Boards(Transport& link, LinkOptions options) : link_(link), options_(options) {}
   LinkClient& operator[](const BoardTarget& t) {
     auto it = clients_.find(t.address);
-    if (it == clients_.end()) it = clients_.try_emplace(t.address, link_, t.address, options_, fresh_session()).first;
+    if (it == clients_.end()) {
+      it = clients_.try_emplace(t.address, link_, t.address, options_, fresh_session()).first;
+      names_[t.address] = t.name;
+    }
     return it->second;
   }
 
+  //! --stats: the round trips per board, per hop (the main board's own; through a leg bus) and per
+  //! leg bus, as rig.bus-stats/1.
+  void write_stats(std::ostream& out) const {
+    io::OrderedJson doc;
+    doc["schema"] = "rig.bus-stats/1";
+    doc["unit"] = "us";
+    std::map<std::string, std::vector<double>> hop, bus;
+    auto& boards = doc["boards"] = io::OrderedJson::object();
+    for (const auto& [address, c] : clients_) {
+      const std::vector<double>& rt = c.counters().round_trip_us;
+      const std::string& name = names_.at(address);
+      boards[name] = summary(rt, c.counters());
+      const bool main = address == rigfw::main_board_address;
+      auto& h = hop[main ? "host-main" : "host-main-leg"];
+      h.insert(h.end(), rt.begin(), rt.end());
+      if (!main) {
+        auto& b = bus[fmt::format("leg{}", rigfw::bus_of(address) - rigfw::leg_bus_first)];
+        b.insert(b.end(), rt.begin(), rt.end());
+      }
+    }
+    auto& hops = doc["hops"] = io::OrderedJson::object();
+    for (const auto& [name, rt] : hop) hops[name] = summary(rt, {});
+    auto& buses = doc["buses"] = io::OrderedJson::object();
+    for (const auto& [name, rt] : bus) buses[name] = summary(rt, {});
+    io::write_json(out, doc, io::JsonLayout::expanded);
+  }
+
  private:
+  // p50, p90, p99, max and a histogram of round trips (bins' upper edges in us, the last open)
+  static io::OrderedJson summary(std::vector<double> rt, const LinkCounters& c) {
+    io::OrderedJson j;
+    j["count"] = rt.size();
+    if (c.attempts > 0) j["attempts"] = c.attempts, j["restarts"] = c.restarts;
+    if (rt.empty()) return j;
+    std::sort(rt.begin(), rt.end());
+    const auto at = [&](double q) { return rt[static_cast<std::size_t>(q * static_cast<double>(rt.size() - 1) + 0.5)]; };
+    j["p50"] = at(0.5), j["p90"] = at(0.9), j["p99"] = at(0.99), j["max"] = rt.back();
+    constexpr double edges[] = {50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000, 100000};
+    auto& h = j["histogram"] = io::OrderedJson::array();
+    std::size_t k = 0;
+    for (double e : edges) {
+      std::size_t n = 0;
+      for (; k < rt.size() && rt[k] <= e; ++k) ++n;
+      h.push_back({{"le", e}, {"count", n}});
+    }
+    h.push_back({{"le", "inf"}, {"count", rt.size() - k}});
+    return j;
+  }
+
   Transport& link_;
   LinkOptions options_;
   std::map<std::uint8_t, LinkClient> clients_;
+  std::map<std::uint8_t, std::string> names_;
 };
 
 // a parameter's index on a board, by its name in the board's own list
@@ -372,8 +425,13 @@ int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<T
     }
   } else if (o.command == "record") {
     record(boards[{"main", rigfw::main_board_address}], o, streams);
-    return 0;
   }
+  if (!o.stats_file.empty()) {
+    io::Output stats(o.stats_file, streams.out);
+    boards.write_stats(stats.stream());
+    stats.commit();
+  }
+  if (o.command == "record") return 0;
 
   if (o.json) {
     io::OrderedJson doc;

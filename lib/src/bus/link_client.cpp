@@ -93,13 +93,16 @@ LinkReply LinkClient::call(rigfw::MessageId id, std::span<const std::uint8_t> pa
   bool sent_again = false; // after a restart the board never saw it
   for (int attempt = 0; attempt < options_.attempts;) {
     if (attempt > 0) n = end_.retry(wire);
+    const auto sent = std::chrono::steady_clock::now();
     write_frame(wire, n);
     ++attempt;
     LinkReply reply;
     rigfw::Fault fault = rigfw::Fault::none;
     std::uint8_t detail = 0;
     switch (await(&reply, &fault, &detail)) {
-      case LinkResult::done: return reply;
+      case LinkResult::done:
+        counters_.round_trip_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent).count());
+        return reply;
       case LinkResult::refused:
         throw Error(Exit::failed, fmt::format("{}: the board refused it: {} (detail {})", what, rigfw::fault_name(fault), detail));
       case LinkResult::uncertain:

@@ -25,6 +25,7 @@ struct BusSendOptions {
   double duration_s = 0;      //!< record: how long (wall clock); 0: until SIGINT or SIGTERM
   int record_every_ms = 40;   //!< record: a telemetry record this often (the main board's tick: 40 ms)
   std::string record_file;    //!< stream --record FILE: the telemetry while streaming, as record writes it
+  std::string stats_file;     //!< --stats FILE: round trips per board, hop and leg bus (rig.bus-stats/1)
   double lead_s = 0.15;       //!< stream: rows go this far ahead of the main board's clock (under its 300 ms watchdog)
 };
 

@@ -36,6 +36,7 @@ struct LinkCounters {
   std::uint64_t greetings = 0;  //!< HELLOs answered
   std::uint64_t restarts = 0;   //!< the board found restarted
   std::uint64_t ignored = 0;    //!< good frames that answered nothing waiting (late, repeated)
+  std::vector<double> round_trip_us; //!< per answered request: from its last attempt's send to the answer
 };
 
 class LinkClient {
