@@ -75,7 +75,7 @@ inline size_t put_telemetry(uint8_t* out, const TelemetryRecord& r) {
   *p++ = r.drive;
   *p++ = r.fault_stop;
   for (const auto& l : r.leg) {
-    for (float v : {l.steer, l.wheel, l.theta1, l.theta2}) p = detail::put_f32(p, v);
+    p = detail::put_f32(detail::put_f32(detail::put_f32(detail::put_f32(p, l.steer), l.wheel), l.theta1), l.theta2);
     for (uint8_t s : l.state) *p++ = s;
     for (uint32_t t : l.at_us) {
       rigfw::detail::put_u32(p, t);
@@ -97,7 +97,7 @@ inline bool get_telemetry(const uint8_t* in, size_t len, TelemetryRecord& r) {
   r.drive = *p++;
   r.fault_stop = *p++;
   for (auto& l : r.leg) {
-    for (float* v : {&l.steer, &l.wheel, &l.theta1, &l.theta2}) p = detail::get_f32(p, *v);
+    p = detail::get_f32(detail::get_f32(detail::get_f32(detail::get_f32(p, l.steer), l.wheel), l.theta1), l.theta2);
     for (uint8_t& s : l.state) s = *p++;
     for (uint32_t& t : l.at_us) {
       t = rigfw::detail::get_u32(p);
