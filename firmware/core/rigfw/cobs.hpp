@@ -14,28 +14,41 @@ namespace rigfw {
 //! byte per 254 data bytes begun, and one for an empty block.
 constexpr size_t cobs_max_encoded(size_t n) { return n == 0 ? 1 : n + (n + 253) / 254; }
 
+namespace detail {
+//! Copies the bytes of `in` up to its first 0x00, at most `limit`, to `out`; returns how many. Eight
+//! at a time while none of the eight is 0x00 (the test of a word for a zero byte: Mycroft's, as in
+//! the "Bit Twiddling Hacks"), so the compiler loads and stores them as one word.
+constexpr size_t copy_nonzero(const uint8_t* in, size_t limit, uint8_t* out) {
+  size_t k = 0;
+  for (; k + 8 <= limit; k += 8) {
+    uint64_t v = 0;
+    for (int b = 0; b < 8; ++b) v |= static_cast<uint64_t>(in[k + b]) << (8 * b);
+    if (((v - 0x0101010101010101ull) & ~v & 0x8080808080808080ull) != 0) break;
+    for (int b = 0; b < 8; ++b) out[k + b] = in[k + b];
+  }
+  for (; k < limit && in[k] != 0; ++k) out[k] = in[k];
+  return k;
+}
+} // namespace detail
+
 //! Encodes `n` bytes of `in` into `out` (room for cobs_max_encoded(n)); returns the bytes written.
 //! The 0x00 delimiter is not written.
 constexpr size_t cobs_encode(const uint8_t* in, size_t n, uint8_t* out) {
-  size_t code_at = 0; // where the current group's code byte goes
-  size_t w = 1;
-  uint8_t code = 1;
-  for (size_t i = 0; i < n; ++i) {
-    if (in[i] != 0) {
-      out[w++] = in[i];
-      ++code;
-    }
-    // a zero, or a group full at 254 data bytes, closes the group
-    if (in[i] == 0 || code == 0xFF) {
-      out[code_at] = code;
-      code_at = w++;
-      code = 1;
-      // a full group followed by nothing needs no further group
-      if (in[i] != 0 && i + 1 == n) return w - 1;
-    }
+  size_t w = 0;
+  size_t i = 0;
+  for (;;) {
+    // a group: the data bytes up to the next 0x00, the input's end or 254 of them, after its code
+    const size_t limit = n - i < 254 ? n - i : 254;
+    const size_t code_at = w++;
+    const size_t run = detail::copy_nonzero(in + i, limit, out + w);
+    out[code_at] = static_cast<uint8_t>(run + 1);
+    w += run;
+    i += run;
+    // the end: after a group the input's end cut short, or a full one (which needs no further group)
+    if (i == n) return w;
+    // a 0x00 closes the group (a full group's next byte starts the next group)
+    if (run < 254) ++i;
   }
-  out[code_at] = code;
-  return w;
 }
 
 //! Decodes one encoded block of `n` bytes (no delimiter) into `out` (room for `cap` bytes); returns

@@ -41,8 +41,31 @@ constexpr Crc32cTables make_crc32c_tables() {
 
 inline constexpr Crc32cTables crc32c_tables = detail::make_crc32c_tables();
 
-//! Runs `n` bytes through the CRC register `reg` (no init, no xorout): chain calls over pieces.
-constexpr uint32_t crc32c_update(uint32_t reg, const uint8_t* data, size_t n) {
+#if defined(__x86_64__) && defined(__GNUC__)
+namespace detail {
+// On a host x86-64 processor with SSE 4.2 (every one since 2008), its crc32 instruction computes
+// this very CRC (Castagnoli, reflected) eight bytes an instruction; the tables stay the definition
+// and the boards' way, and the compiler's (constexpr) one.
+__attribute__((target("sse4.2"))) inline uint32_t crc32c_update_sse42(uint32_t reg, const uint8_t* data, size_t n) {
+  uint64_t r = reg;
+  for (; n >= 8; n -= 8, data += 8) {
+    uint64_t word;
+    __builtin_memcpy(&word, data, 8);
+    r = __builtin_ia32_crc32di(r, word);
+  }
+  uint32_t r32 = static_cast<uint32_t>(r);
+  for (; n > 0; --n, ++data) r32 = __builtin_ia32_crc32qi(r32, *data);
+  return r32;
+}
+inline const bool crc32c_has_sse42 = [] {
+  __builtin_cpu_init(); // this may run before libgcc's own initializer
+  return __builtin_cpu_supports("sse4.2") != 0;
+}();
+} // namespace detail
+#endif
+
+//! Runs `n` bytes through the CRC register `reg` (no init, no xorout) by the tables.
+constexpr uint32_t crc32c_update_tables(uint32_t reg, const uint8_t* data, size_t n) {
   const auto& t = crc32c_tables.table;
   // eight bytes at a time, read byte by byte (no alignment needed)
   for (; n >= 8; n -= 8, data += 8) {
@@ -54,6 +77,14 @@ constexpr uint32_t crc32c_update(uint32_t reg, const uint8_t* data, size_t n) {
   // the rest one byte at a time
   for (; n > 0; --n, ++data) reg = (reg >> 8) ^ t[0][(reg ^ *data) & 0xFFu];
   return reg;
+}
+
+//! Runs `n` bytes through the CRC register `reg` (no init, no xorout): chain calls over pieces.
+constexpr uint32_t crc32c_update(uint32_t reg, const uint8_t* data, size_t n) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (!__builtin_is_constant_evaluated() && detail::crc32c_has_sse42) return detail::crc32c_update_sse42(reg, data, n);
+#endif
+  return crc32c_update_tables(reg, data, n);
 }
 
 //! The CRC-32C of `n` bytes.

@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "rigfw/cobs.hpp"
 #include "rigfw/frame.hpp"
 
 namespace rigfw {
@@ -48,10 +49,20 @@ class FrameDecoder {
       }
       if (u.overrun) continue;
       if (u.left != 0) {
-        // a data byte of the current group
+        // the current group's data bytes, as many as have come, in one run
         --u.left;
-        if (u.size == max_frame_bytes) u.overrun = true;
-        else raw_[u.size++] = b;
+        if (u.size == max_frame_bytes) {
+          u.overrun = true;
+          continue;
+        }
+        raw_[u.size++] = b;
+        size_t room = max_frame_bytes - u.size;
+        size_t run = n - i < u.left ? n - i : u.left;
+        if (run > room) run = room;
+        const size_t k = detail::copy_nonzero(in + i, run, raw_ + u.size); // up to a delimiter
+        u.size += k;
+        u.left = static_cast<uint8_t>(u.left - k);
+        i += k;
         continue;
       }
       // a code byte: the group before it (not full) stood for a 0x00

@@ -1,4 +1,5 @@
-// CRC-32C: the check value, the table-driven register against the bit-by-bit definition, chaining.
+// CRC-32C: the check value, the table-driven register and the host's crc32 instruction against the
+// bit-by-bit definition, chaining. CI.
 #include <doctest/doctest.h>
 
 #include <random>
@@ -35,6 +36,8 @@ TEST_CASE("crc32c: eight bytes a step gives the bit-by-bit register for every le
     for (auto& b : d) b = static_cast<uint8_t>(rng());
     const uint32_t whole = rigfw::crc32c(d.data(), n);
     REQUIRE(whole == crc32c_bitwise(d));
+    // the tables (the boards' way) and, on a host with SSE 4.2, its crc32 instruction agree
+    CHECK((rigfw::crc32c_update_tables(rigfw::crc32c_init, d.data(), n) ^ rigfw::crc32c_xorout) == whole);
     const size_t cut = n / 3;
     const uint32_t reg = rigfw::crc32c_update(rigfw::crc32c_init, d.data(), cut);
     CHECK((rigfw::crc32c_update(reg, d.data() + cut, n - cut) ^ rigfw::crc32c_xorout) == whole);
