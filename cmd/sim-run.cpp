@@ -60,6 +60,7 @@ CLI::App* add_airsat(CLI::App& app, rig::sim::AirsatRunOptions& o, bool& cutoff,
       ->type_name("PORT");
   airsat->add_option("--pace", pace, "with --serve: emulated time paced to the wall clock (real), by a factor, or unpaced (none)")
       ->capture_default_str();
+  airsat->add_option("--link-faults", serve.link_faults, "with --serve: seeded faults on the host link: drop=P,flip=P,delay=S[,seed=N]");
   airsat->add_option("--idle-exit", serve.idle_exit_s, "with --serve: end after S wall-clock seconds without a byte from the host (0: never)")
       ->check(rig::cli::number_between(0, 1e6))->capture_default_str();
   return airsat;
@@ -124,6 +125,7 @@ CLI::App* add_wheel_leg(CLI::App& app, rig::sim::WheelLegRunOptions& o, WheelLeg
   wl->add_option("--idle-exit", serve.idle_exit_s, "with --serve: end after S wall-clock seconds without a byte from the host (0: never)")
       ->check(CLI::NonNegativeNumber);
   wl->add_option("--max-time", serve.max_time_s, "with --serve: end at S seconds of emulated time (0: never)")->check(CLI::NonNegativeNumber);
+  wl->add_option("--link-faults", serve.link_faults, "with --serve: seeded faults on the host link: drop=P,flip=P,delay=S[,seed=N]");
   return wl;
 }
 
@@ -207,14 +209,15 @@ int main(int argc, char** argv) {
         serve.pace = rig::sim::parse_pace(pace);
         return rig::sim::run_served_airsat(airsat_options, serve, streams);
       }
-      if (airsat->count("--pace") > 0 || airsat->count("--idle-exit") > 0) rig::fail_usage("--pace and --idle-exit: only with --serve");
+      if (airsat->count("--pace") > 0 || airsat->count("--idle-exit") > 0 || airsat->count("--link-faults") > 0)
+        rig::fail_usage("--pace, --idle-exit and --link-faults: only with --serve");
       return rig::sim::sim_run_airsat(airsat_options, streams);
     }
     if (joint->parsed()) return rig::sim::sim_run_joint(joint_options, streams);
     if (summarize->parsed()) return rig::sim::sim_run_summarize(summarize_options, streams);
     if (wheel_leg_app->parsed()) {
       const bool served = !wheel_leg_serve.port.empty();
-      for (const char* flag : {"--pace", "--idle-exit", "--max-time"})
+      for (const char* flag : {"--pace", "--idle-exit", "--max-time", "--link-faults"})
         if (!served && wheel_leg_app->count(flag) > 0) rig::fail_usage(fmt::format("{}: only with --serve", flag));
       if (served) {
         for (const char* flag : {"--path", "--from", "--to", "--through", "--scenario", "twists"})

@@ -14,11 +14,12 @@ class ServeLink final : public BoardLink {
 
   bool before_tick(double t, bool board_waits, std::string& in) override {
     if (!session_.is_open()) session_.open(t, "Airsat board");
+    session_.set_time(t);
     // paced: the tick at t runs at t0 + t / pace; what the host sends meanwhile goes in
     if (session_.paced()) return session_.wait_until(t, in);
     // unpaced: what has arrived; a board that only a line can change waits for one
     session_.receive(in, std::chrono::microseconds(0));
-    while (board_waits && in.empty()) {
+    while (board_waits && in.empty() && !session_.holding()) {
       if (session_.should_end()) return false;
       session_.receive(in, ServeSession::slice);
     }
@@ -34,7 +35,7 @@ class ServeLink final : public BoardLink {
 } // namespace
 
 int run_served_airsat(const AirsatRunOptions& job, const AirsatServeOptions& serve, const io::Streams& streams) {
-  ServeSession session(serve, streams.err);
+  ServeSession session(serve, streams.err, '\n');
   ServeLink link(session);
   const int status = sim_run_airsat(job, streams, &link);
   session.report_dropped();

@@ -24,10 +24,15 @@ double parse_pace(const std::string& text) {
   return p;
 }
 
-ServeSession::ServeSession(const ServeOptions& options, std::ostream& err)
+ServeSession::ServeSession(const ServeOptions& options, std::ostream& err, char unit_end)
     : o_(options), err_(err), old_int_(std::signal(SIGINT, on_stop_signal)), old_term_(std::signal(SIGTERM, on_stop_signal)),
       old_pipe_(std::signal(SIGPIPE, SIG_IGN)) {
   stop_signal = 0;
+  if (!options.link_faults.empty()) {
+    LinkFaultSpec spec = parse_link_faults(options.link_faults);
+    spec.unit_end = unit_end;
+    if (spec.any()) faults_.emplace(spec);
+  }
 }
 
 ServeSession::~ServeSession() {
@@ -53,7 +58,13 @@ void ServeSession::receive(std::string& in, std::chrono::microseconds timeout) {
   char buf[512];
   const std::size_t n = port_->read_some(buf, timeout);
   if (n > 0) last_heard_ = Clock::now();
-  in.append(buf, n);
+  if (faults_) in += faults_->pass(LinkFaults::to_board, std::string_view(buf, n), t_s_);
+  else in.append(buf, n);
+}
+
+void ServeSession::send(const std::string& out) {
+  if (faults_) port_->write(faults_->pass(LinkFaults::to_host, out, t_s_));
+  else if (!out.empty()) port_->write(out);
 }
 
 bool ServeSession::wait_until(double t_s, std::string& in) {
@@ -73,6 +84,8 @@ bool ServeSession::should_end() const {
 
 void ServeSession::report_dropped() const {
   if (dropped() > 0) err_ << fmt::format("sim-run: {} bytes the board wrote found no host and were dropped\n", dropped());
+  if (faults_)
+    err_ << fmt::format("sim-run: the link's faults: {} frames or lines lost, {} with a bit flipped\n", faults_->dropped(), faults_->flipped());
 }
 
 } // namespace rig::sim

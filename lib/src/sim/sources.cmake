@@ -12,6 +12,7 @@ target_sources(rig PRIVATE
   src/sim/joint_model.cpp
   src/sim/joint_plant.cpp
   src/sim/joint_run.cpp
+  src/sim/link_faults.cpp
   src/sim/joint_summary.cpp
   src/sim/loop.cpp
   src/sim/nozzle.cpp

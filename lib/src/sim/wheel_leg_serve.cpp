@@ -28,7 +28,7 @@ struct ServedRun {
 
 ServedRun serve(const WheelLegModel& m, const WheelLegRunOptions& job, const ServeOptions& o, const io::Streams& streams, std::ostream& out) {
   WheelLegRobot robot(m, 0, 0, job.start_heading_rad.value_or(0.0));
-  ServeSession session(o, streams.err);
+  ServeSession session(o, streams.err, '\0');
   io::CsvWriter log(out, io::CsvWriter::Options{job.precision, 32u << 20, false});
   log.comment(streams.provenance.comment());
   std::vector<std::string> names;
@@ -47,17 +47,19 @@ ServedRun serve(const WheelLegModel& m, const WheelLegRunOptions& job, const Ser
     if (n == end_step) break;
     // the host's bytes by this step's start (paced: by its wall time)
     in.clear();
+    session.set_time(robot.time_s());
     if (session.paced()) {
       if (!session.wait_until(robot.time_s(), in)) break;
     } else {
       session.receive(in, std::chrono::microseconds(0));
-      for (robot.from_host(in), in.clear(); robot.waits_for_host() && !session.should_end(); robot.from_host(in), in.clear())
+      for (robot.from_host(in), in.clear(); robot.waits_for_host() && !session.holding() && !session.should_end();
+           robot.from_host(in), in.clear())
         session.receive(in, ServeSession::slice);
       if (session.should_end()) break;
     }
     robot.from_host(in);
     robot.step();
-    if (const std::string reply = robot.to_host(); !reply.empty()) session.send(reply);
+    session.send(robot.to_host());
   }
   log.finish();
   session.report_dropped();

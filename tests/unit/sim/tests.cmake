@@ -19,7 +19,8 @@ rig_add_unit_tests(sim
   ${CMAKE_CURRENT_LIST_DIR}/wheel_leg_run_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_inputs_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/summarize_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/wheel_leg_joint_loop_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/wheel_leg_joint_loop_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/link_faults_test.cpp)
 target_compile_definitions(unit_sim PRIVATE RIG_SIM_FIXTURES="${CMAKE_CURRENT_LIST_DIR}/fixtures"
   RIG_CLI_CASES="${CMAKE_SOURCE_DIR}/tests/cli")
 # the stage tests reach the host hal through lib/src/sim's private headers
