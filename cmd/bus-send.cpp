@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   bus-send -p robot param get 'leg*.joint0.kp'       a parameter of every hip board
   bus-send -p robot estop; bus-send -p robot param set leg0.joint1.k_integral -900
   bus-send -p robot stream twist twists.csv          t, v, vn, omega rows driven at their t by the main board
+  kin-solve twists.csv | bus-send -p robot stream joints   each leg's steer and wheel, as given
+  bus-send -p robot set 'leg*.joint1' position 0.1   the upper joints' posture reference
   bus-send -p robot record --duration 30 > telemetry.csv   the main board's telemetry, ready for log-plot
 exit status: 0 ok, 1 the board did not answer or refused (a script's expect failed), 2 usage,
 65 bad script, 66 no such port, 74 I/O error)");
@@ -64,7 +66,8 @@ exit status: 0 ok, 1 the board did not answer or refused (a script's expect fail
     board("estop", "the emergency stop: every board's motors off at its next tick", "", false);
     board("reset", "clear a board's latched fault (the robot stays stopped)", "BOARD...", true);
     board("param", "a board's parameters: get BOARD.NAME, set BOARD.NAME VALUE, save BOARD, list BOARD", "get|set|save|list ARGS", true);
-    auto* stream = board("stream", "stream twist [FILE]: a t, v, vn, omega table as timed body twists to the main board", "twist [FILE]", true);
+    auto* stream = board("stream", "stream [twist|joints] [FILE]: a table as timed body twists (t, v, vn, omega) or legs' references (leg<l>_steer, _wheel, _theta1, _theta2) to the main board", "[twist|joints] [FILE]", false);
+    board("set", "set BOARD position RAD: the main board holds a spring joint (leg<l>.joint1, joint2) there", "BOARD position RAD", true);
     stream->add_option("--record", o.record_file, "the main board's telemetry while streaming, as record writes it, to FILE")->type_name("FILE");
     auto* record = board("record", "the main board's telemetry as CSV on stdout (t, host_t, x, y, theta, v, ..., leg<l>_steer, ...)", "", false);
     record->add_option("--duration", o.duration_s, "seconds to record (default: until interrupted)")->check(rig::cli::number_between(0.001, 1e6));

@@ -2,9 +2,10 @@
 // What the main board answers the host on its USB link (rigfw/link_endpoint.hpp admits each
 // request once): ping (pong, the payload echoed), keep_alive, identity_get (leg and joint 255: not
 // a leg board), body_twist (the twist it drives from now on: mainboard_app.hpp's start_twist; a
-// value that is not finite refused, bad_payload), twist_stream (a row of timed twists,
-// mainboard/twist_stream.hpp: answered with the stream's state; a full queue refused, queue_full,
-// for the host to send again; a row out of order or not finite, bad_payload), telemetry_rate
+// value that is not finite refused, bad_payload), twist_stream and joint_stream (a row of timed
+// twists or legs' references, mainboard/timed_stream.hpp: answered with the stream's state; a full
+// queue refused, queue_full, for the host to send again; a row out of order or not finite,
+// bad_payload), joint_position (a spring joint's posture reference), telemetry_rate
 // (mainboard/telemetry_record.hpp: the records' period in ms, 0 none), the
 // emergency stop (the robot stops; mainboard/main_board.hpp also stops every leg bus's boards) and
 // reset (the latched fault stop cleared; the robot stays stopped). Anything else: not_supported.
@@ -14,7 +15,7 @@
 
 #include "mainboard/mainboard_app.hpp"
 #include "mainboard/telemetry_record.hpp"
-#include "mainboard/twist_stream.hpp"
+#include "mainboard/timed_stream.hpp"
 #include "rigfw/leg_board_link.hpp"
 #include "rigfw/link_endpoint.hpp"
 #include "rigfw/ota_image.hpp"
@@ -28,7 +29,7 @@ inline constexpr uint8_t not_a_leg_board = 255;
 template <class S>
 class HostLink final : public rigfw::LinkHandler {
  public:
-  HostLink(App<S>& app, TwistStream<S>& stream, TelemetrySchedule& telemetry, rigfw::OtaVersion firmware)
+  HostLink(App<S>& app, TimedStream<S>& stream, TelemetrySchedule& telemetry, rigfw::OtaVersion firmware)
       : app_(app), stream_(stream), telemetry_(telemetry), firmware_(firmware) {}
 
   //! The board's clock now and the app's next tick, for the next requests (twist_stream's).
@@ -58,7 +59,15 @@ class HostLink final : public rigfw::LinkHandler {
         }
         return a;
       }
-      case MessageId::twist_stream: return stream_row(payload, repeat, reply);
+      case MessageId::twist_stream: return stream_row(StreamKind::twist, payload, repeat, reply);
+      case MessageId::joint_stream: return stream_row(StreamKind::joints, payload, repeat, reply);
+      case MessageId::joint_position: {
+        const S theta = S(rigfw::bits_float(rigfw::detail::get_u32(payload + 2)));
+        if (!finite(theta) || payload[0] >= wheel_leg_count || payload[1] < 1 || payload[1] > 2)
+          return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
+        if (!repeat) (void)app_.set_joint_position(payload[0], payload[1], theta);
+        return a;
+      }
       case MessageId::telemetry_rate:
         // records every period_ms from the next tick on (mainboard/telemetry_record.hpp); 0 stops them
         telemetry_.period_ms = static_cast<uint16_t>(payload[0] | payload[1] << 8);
@@ -78,7 +87,7 @@ class HostLink final : public rigfw::LinkHandler {
     }
   }
 
-  //! twist_stream_state's payload: the stream's clock now, its room, its late rows.
+  //! stream_state's payload: the stream's clock now, its room, its late rows.
   static uint8_t put_stream_state(uint8_t* reply, int32_t stream_time_us, uint8_t free, uint16_t late) {
     rigfw::detail::put_u32(reply, static_cast<uint32_t>(stream_time_us));
     reply[4] = free;
@@ -96,21 +105,28 @@ class HostLink final : public rigfw::LinkHandler {
   }
 
  private:
-  rigfw::LinkAnswer stream_row(const uint8_t* payload, bool repeat, uint8_t* reply) {
-    const rigfw::BodyTwist<S> t = twist(payload + 4);
-    if (!finite(t.v) || !finite(t.vn) || !finite(t.omega)) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
+  rigfw::LinkAnswer stream_row(StreamKind kind, const uint8_t* payload, bool repeat, uint8_t* reply) {
+    // the row's values, each a finite number
+    typename TimedStream<S>::Values v = {};
+    const uint8_t n = TimedStream<S>::values_of(kind);
+    for (uint8_t k = 0; k < n; ++k) {
+      v[k] = S(rigfw::bits_float(rigfw::detail::get_u32(payload + 4 + 4 * k)));
+      // a joint stream's theta may be NaN: that joint keeps its posture
+      const bool theta = kind == StreamKind::joints && k % joint_values_per_leg >= 2;
+      if (!finite(v[k]) && !(theta && v[k] != v[k])) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
+    }
     if (!repeat) {
-      using Take = typename TwistStream<S>::Take;
-      const Take took = stream_.push(now_us_, next_tick_us_, rigfw::detail::get_u32(payload), t, payload[16]);
-      if (took == Take::full) return rigfw::link_refusal(rigfw::Fault::queue_full, TwistStream<S>::capacity);
+      using Take = typename TimedStream<S>::Take;
+      const Take took = stream_.push(now_us_, next_tick_us_, rigfw::detail::get_u32(payload), kind, v, payload[4 + 4 * n]);
+      if (took == Take::full) return rigfw::link_refusal(rigfw::Fault::queue_full, TimedStream<S>::capacity);
       if (took != Take::taken) return rigfw::link_refusal(rigfw::Fault::bad_payload, static_cast<uint8_t>(took));
     }
-    return rigfw::link_data(rigfw::MessageId::twist_stream_state,
+    return rigfw::link_data(rigfw::MessageId::stream_state,
                             put_stream_state(reply, stream_.stream_time_us(now_us_), stream_.free(), stream_.late()));
   }
 
   App<S>& app_;
-  TwistStream<S>& stream_;
+  TimedStream<S>& stream_;
   TelemetrySchedule& telemetry_;
   rigfw::OtaVersion firmware_;
   uint32_t now_us_ = 0, next_tick_us_ = 0;

@@ -9,7 +9,7 @@
 //     to that bus; one to a single board is routed as any request;
 //   - the host watchdog: once the host has a session, a host silent for host_timeout_us stops the
 //     robot (mainboard_app.hpp's stop: the wheels stop, the hips hold) until its next command;
-//   - the app's tick every period: the twist stream's row for it (mainboard/twist_stream.hpp),
+//   - the app's tick every period: the timed stream's row for it (mainboard/timed_stream.hpp),
 //     the legs' last states in, the references out to the buses, and the telemetry record when
 //     the host asked for one (mainboard/telemetry_record.hpp);
 //   - the four buses' schedules.
@@ -72,7 +72,7 @@ class MainBoard {
   [[nodiscard]] const LegBusMaster<S>& bus(uint8_t leg) const { return buses_[leg]; }
   [[nodiscard]] const HostLineCounts& counts() const { return counts_; }
   [[nodiscard]] const rigfw::LinkEndpoint& endpoint() const { return endpoint_; }
-  [[nodiscard]] const TwistStream<S>& twist_stream() const { return stream_; }
+  [[nodiscard]] const TimedStream<S>& stream() const { return stream_; }
   //! When the app ticks next.
   [[nodiscard]] uint32_t next_tick_us() const { return last_tick_us_ + period_us(); }
 
@@ -82,17 +82,35 @@ class MainBoard {
   void tick(uint32_t now_us, righal::Serial& host) {
     ticked_ = true;
     last_tick_us_ = now_us;
-    if (stream_.active()) {
-      rigfw::BodyTwist<S> w;
-      if (stream_.at_tick(now_us, w)) app_.start_twist(w);
-      else app_.stop();
-    }
+    if (stream_.active()) drive_stream(now_us);
     rigfw::LegState<S> states[wheel_leg_count];
     for (uint8_t l = 0; l < wheel_leg_count; ++l) states[l] = buses_[l].states();
     rigfw::LegReference<S> refs[wheel_leg_count];
     app_.tick(states, nullptr, refs);
     for (uint8_t l = 0; l < wheel_leg_count; ++l) buses_[l].set_references(refs[l]);
     if (telemetry_.due(now_us)) send_telemetry(now_us, states, host);
+  }
+
+  // the stream's values at this tick: a twist, or each leg's steer, wheel and posture
+  void drive_stream(uint32_t now_us) {
+    typename TimedStream<S>::Values v;
+    if (!stream_.at_tick(now_us, v)) {
+      app_.stop();
+      return;
+    }
+    if (stream_.kind() == StreamKind::twist) {
+      app_.start_twist({v[0], v[1], v[2]});
+      return;
+    }
+    S steer[wheel_leg_count], rim[wheel_leg_count];
+    for (uint8_t l = 0; l < wheel_leg_count; ++l) {
+      const S* leg = v + joint_values_per_leg * l;
+      steer[l] = leg[0], rim[l] = leg[1];
+      // a joint whose theta is NaN keeps its posture
+      for (uint8_t j = 0; j < 2; ++j)
+        if (leg[2 + j] == leg[2 + j]) (void)app_.set_joint_position(l, static_cast<uint8_t>(j + 1), leg[2 + j]);
+    }
+    app_.drive_joints(steer, rim);
   }
 
   // the tick's record to the host (mainboard/telemetry_record.hpp), unasked, in the main board's session
@@ -181,7 +199,7 @@ class MainBoard {
 
   MainBoardConfig config_;
   App<S> app_;
-  TwistStream<S> stream_;
+  TimedStream<S> stream_;
   TelemetrySchedule telemetry_;
   HostLink<S> handler_;
   rigfw::LinkEndpoint endpoint_;

@@ -61,6 +61,7 @@ enum class Drive : uint8_t {
   path = 1,  //!< the path tracker
   twist = 2, //!< a commanded body twist
   pose = 3,  //!< the pose tracker on a timed reference
+  joints = 4, //!< the legs' references as given (a host's joint stream): no kinematics here
 };
 
 //! What the app measured and decided in its last tick (for logs and tests).
@@ -118,6 +119,21 @@ class App {
   void track_pose(const rigfw::PoseReference<S>& ref) {
     pose_ref_ = ref;
     drive_ = Drive::pose;
+  }
+
+  //! Drive each leg's references as given: its hip's steer (rad) and its wheel's rim speed (m/s)
+  //! until told otherwise; the spring joints' posture is set_posture's.
+  void drive_joints(const S (&steer_rad)[wheel_leg_count], const S (&rim_mps)[wheel_leg_count]) {
+    for (int l = 0; l < wheel_leg_count; ++l) joint_steer_[l] = steer_rad[l], joint_rim_[l] = rim_mps[l];
+    drive_ = Drive::joints;
+  }
+
+  //! Spring joint `joint` (1 upper, 2 lower) of leg `leg` held at `theta_rad` from now on (its
+  //! posture's reference); false for another joint.
+  bool set_joint_position(uint8_t leg, uint8_t joint, S theta_rad) {
+    if (leg >= wheel_leg_count || joint < 1 || joint > 2) return false;
+    posture_[leg][joint - 1] = theta_rad;
+    return true;
   }
 
   //! Zero twist: the wheels stop, the hips hold.
@@ -205,6 +221,13 @@ class App {
     if (tel_.stopped_by_fault) return {};
     tel_.path = tracker_.kind;
     if (drive_ == Drive::twist) return twist_cmd_;
+    if (drive_ == Drive::joints) {
+      // the twist the given wheels stand for (eqs. (9)-(12) solved back), for the telemetry
+      rigfw::WheelSteer<S> wheels[wheel_leg_count];
+      for (int l = 0; l < wheel_leg_count; ++l) wheels[l] = {joint_steer_[l], joint_rim_[l]};
+      S residual = S(0);
+      return rigfw::twist_from_wheels(legs_, wheels, residual);
+    }
     if (drive_ == Drive::pose) {
       const rigfw::PoseTrackerOutput<S> p = rigfw::pose_tracker_step(config_.pose_tracker, pose_ref_, tel_.pose);
       tel_.e_cross_m = p.e_cross_m;
@@ -227,7 +250,9 @@ class App {
     for (uint8_t l = 0; l < wheel_leg_count; ++l) {
       if (!hip_primed_) hip_ref_[l] = legs[l].hip.hip_rad;
       const rigfw::Vec2<S> v = rigfw::contact_velocity(config_.leg_position_m[l], tel_.twist_ref, rigfw::Vec2<S>{});
-      const rigfw::WheelSteer<S> w = rigfw::steer_near(config_.steering, hip_ref_[l], rigfw::wheel_steer(v));
+      const rigfw::WheelSteer<S> w = drive_ == Drive::joints && !tel_.stopped_by_fault
+                                         ? rigfw::WheelSteer<S>{joint_steer_[l], joint_rim_[l]}
+                                         : rigfw::steer_near(config_.steering, hip_ref_[l], rigfw::wheel_steer(v));
       hip_ref_[l] = w.steer_rad;
       out[l].hip = {{l, rigfw::hip_board}, mode, w.steer_rad, tel_.stopped_by_fault ? S(0) : w.rim_mps / config_.wheel_radius_m};
       for (uint8_t j = 0; j < 2; ++j)
@@ -244,6 +269,7 @@ class App {
   rigfw::PoseReference<S> pose_ref_;
   S posture_[wheel_leg_count][2] = {};
   S hip_ref_[wheel_leg_count] = {};
+  S joint_steer_[wheel_leg_count] = {}, joint_rim_[wheel_leg_count] = {};
   bool hip_primed_ = false;
   Telemetry<S> tel_;
 };

@@ -17,9 +17,13 @@
 //                    the main board drives until the next, a stop or its host watchdog
 //   twist_stream     t_us:u32 v:f32 vn:f32 omega:f32 flags:u8 (1: first, a new stream; 2: last, the
 //                    robot stops after it), a body twist at its time on the stream's clock
-//                    (mainboard/twist_stream.hpp)  ->  twist_stream_state stream_time_us:i32
-//                    free:u8 late:u16 (the main board's stream time now, the rows it has room
-//                    for, the rows that came after their time)
+//                    (mainboard/timed_stream.hpp)  ->  stream_state stream_time_us:i32 free:u8
+//                    late:u16 (the main board's stream time now, the rows it has room for, the
+//                    rows that came after their time)
+//   joint_stream     t_us:u32, per leg 0-3 steer:f32 wheel:f32 (rim, m/s) theta1:f32 theta2:f32,
+//                    flags:u8: the legs' references at their time, as twist_stream (a theta NaN:
+//                    that joint keeps its posture)  ->  stream_state
+//   joint_position   leg:u8 joint:u8 (1, 2) theta:f32: the main board holds that spring joint there
 //   identity         leg:u8 joint:u8 firmware major:u8 minor:u8 patch:u8 schema_hash:u32
 //   identity_set     leg:u8 joint:u8
 //   encoder_calibrate  encoder:u8 (0 link, 1 motor, 255 both)  ->  encoder_offsets link:f32 motor:f32
@@ -38,7 +42,7 @@
 
 namespace rigfw {
 
-inline constexpr uint16_t schema_version = 4; //!< raised with every change to the tables (2: body_twist; 3: the ota messages; 4: twist_stream)
+inline constexpr uint16_t schema_version = 4; //!< raised with every change to the tables (2: body_twist; 3: the ota messages; 4: the timed streams)
 
 //! What a message is for; each purpose owns a fixed range of ids.
 enum class MessageGroup : uint8_t { link = 0, legs = 1, parameters = 2, control = 3, identity = 4, telemetry = 5, ota = 6 };
@@ -78,7 +82,9 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(reset, 0x31, control, 0, 0)                         \
   X(body_twist, 0x32, control, 12, 12)                  \
   X(twist_stream, 0x33, control, 17, 17)                \
-  X(twist_stream_state, 0x34, control, 7, 7)            \
+  X(stream_state, 0x34, control, 7, 7)                  \
+  X(joint_stream, 0x35, control, 69, 69)                \
+  X(joint_position, 0x36, control, 6, 6)                \
   X(identity_get, 0x40, identity, 0, 0)                 \
   X(identity, 0x41, identity, 9, 9)                     \
   X(identity_set, 0x42, identity, 2, 2)                 \

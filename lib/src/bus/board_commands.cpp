@@ -21,6 +21,8 @@
 #include "rig/io/error.hpp"
 #include "rig/io/files.hpp"
 #include "rig/io/json_writer.hpp"
+#include "board_stream.hpp"
+#include "payload_bytes.hpp"
 #include "telemetry_log.hpp"
 #include "rigfw/param_messages.hpp"
 
@@ -37,15 +39,10 @@ struct Answer {
   io::OrderedJson json;
 };
 
-std::vector<std::uint8_t> u16(std::uint16_t v) { return {static_cast<std::uint8_t>(v), static_cast<std::uint8_t>(v >> 8)}; }
-std::uint16_t get_u16(const std::vector<std::uint8_t>& p, std::size_t at) { return static_cast<std::uint16_t>(p.at(at) | p.at(at + 1) << 8); }
-std::uint32_t get_u32(const std::vector<std::uint8_t>& p, std::size_t at) {
-  return static_cast<std::uint32_t>(get_u16(p, at)) | static_cast<std::uint32_t>(get_u16(p, at + 2)) << 16;
-}
-void put_u32(std::vector<std::uint8_t>& p, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) p.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
-}
-void put_f32(std::vector<std::uint8_t>& p, double v) { put_u32(p, rigfw::float_bits(static_cast<float>(v))); }
+using payload::get_u16;
+using payload::get_u32;
+using payload::put_f32;
+using payload::u16;
 
 // a float as the shortest text that reads back as the same float
 std::string number(double v) { return fmt::format("{}", static_cast<float>(v)); }
@@ -170,99 +167,14 @@ std::vector<BoardTarget> all_targets(const std::vector<std::string>& patterns) {
   return out;
 }
 
-// ---- the twist stream (mainboard/twist_stream.hpp) ----
-
-struct TwistRow {
-  std::uint32_t t_us;
-  double v, vn, omega;
-};
-
-// the table's rows (t, v, vn, omega, t strictly increasing), times from its first row in whole
-// microseconds, with rows put in between where two are more than max_gap apart (the main board
-// is linear between rows, so the twist driven is the table's; and no gap outlasts its watchdog)
-std::vector<TwistRow> read_twist_table(const std::string& path, std::istream& in_stream, std::uint32_t max_gap_us) {
-  io::Input in(path, in_stream);
-  io::CsvReader reader(in.stream(), in.name());
-  for (const char* joints : {"leg0_theta1", "leg0_steer"})
-    if (reader.find(joints)) fail_data(fmt::format("the table has joint columns ({}): stream twist takes t, v, vn, omega", joints), Where{in.name()});
-  const std::size_t ct = reader.require("t"), cv = reader.require("v"), cn = reader.require("vn"), cw = reader.require("omega");
-  reader.require_increasing(ct);
-  std::vector<TwistRow> rows;
-  double t0 = 0;
-  while (reader.next()) {
-    if (rows.empty()) t0 = reader[ct];
-    const double t = reader[ct] - t0;
-    if (t > 4000) fail_data("a twist table longer than 4000 s: expected one the board's 32-bit microsecond clock can time", reader.where(ct));
-    const auto t_us = static_cast<std::uint32_t>(std::llround(t * 1e6));
-    const TwistRow r{t_us, reader[cv], reader[cn], reader[cw]};
-    if (!rows.empty()) {
-      const TwistRow a = rows.back();
-      if (t_us <= a.t_us) fail_data("t less than a microsecond after the row before: expected rows at least 1 us apart", reader.where(ct));
-      const std::uint32_t gap = t_us - a.t_us;
-      const std::uint32_t parts = (gap + max_gap_us - 1) / max_gap_us;
-      for (std::uint32_t k = 1; k < parts; ++k) {
-        const double w = double(k) / parts;
-        rows.push_back({a.t_us + static_cast<std::uint32_t>(std::llround(w * gap)), a.v + w * (r.v - a.v), a.vn + w * (r.vn - a.vn),
-                        a.omega + w * (r.omega - a.omega)});
-      }
-    }
-    rows.push_back(r);
-  }
-  if (rows.empty()) fail_data("the twist table has no rows: expected at least one", Where{in.name()});
-  return rows;
-}
-
-struct StreamState {
-  std::int32_t stream_us = 0;
-  std::uint8_t free = 32;
-  std::uint16_t late = 0;
-  Clock::time_point at;
-};
-
-Answer stream_twist(LinkClient& main, const std::vector<TwistRow>& rows, const BusSendOptions& o, std::ostream& err) {
-  const auto lead_us = static_cast<std::int64_t>(o.lead_s * 1e6);
-  StreamState s{0, 32, 0, Clock::now()};
-  auto last_frame = Clock::now();
-  // the board's stream clock now, from its last answer and the wall time since
-  const auto estimate = [&] { return s.stream_us + std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - s.at).count(); };
-  for (std::size_t k = 0; k < rows.size();) {
-    const std::int64_t now = estimate();
-    const bool needed = k > 0 && static_cast<std::int64_t>(rows[k - 1].t_us) <= now; // the board has no row after its clock
-    if (s.free > 0 && (k == 0 || needed || static_cast<std::int64_t>(rows[k].t_us) <= now + lead_us)) {
-      std::vector<std::uint8_t> p;
-      put_u32(p, rows[k].t_us);
-      put_f32(p, rows[k].v);
-      put_f32(p, rows[k].vn);
-      put_f32(p, rows[k].omega);
-      p.push_back(static_cast<std::uint8_t>((k == 0 ? 1 : 0) | (k + 1 == rows.size() ? 2 : 0)));
-      const LinkReply r = main.call(MessageId::twist_stream, p, fmt::format("stream twist: row {}", k + 1));
-      if (r.id != MessageId::twist_stream_state || r.payload.size() != 7) throw Error(Exit::failed, "stream twist: not a twist_stream_state answer");
-      s = {static_cast<std::int32_t>(get_u32(r.payload, 0)), r.payload[4], get_u16(r.payload, 5), Clock::now()};
-      last_frame = s.at;
-      ++k;
-      continue;
-    }
-    // nothing due: a keep-alive when the link has been quiet for 100 ms, else a short sleep
-    if (Clock::now() - last_frame >= std::chrono::milliseconds(100)) {
-      main.send(MessageId::keep_alive, {});
-      last_frame = Clock::now();
-    }
-    std::this_thread::sleep_for(std::chrono::microseconds(500));
-  }
-  // the last rows driven: their time on the board's clock, the link kept alive meanwhile
-  while (estimate() < static_cast<std::int64_t>(rows.back().t_us)) {
-    if (Clock::now() - last_frame >= std::chrono::milliseconds(100)) {
-      main.send(MessageId::keep_alive, {});
-      last_frame = Clock::now();
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  if (s.late > 0)
+// the stream's line, and its report of late rows
+Answer stream_answer(const std::string& kind, const StreamOutcome& r, std::ostream& err) {
+  if (r.late > 0)
     err << fmt::format("bus-send: {} of {} rows reached the main board after their time: the host or the link fell behind "
-                       "(the board held the last twist meanwhile)\n",
-                       s.late, rows.size());
-  Answer a{fmt::format("main stream twist {} rows {} s late {}", rows.size(), number(rows.back().t_us * 1e-6), s.late), {}};
-  a.json = {{"board", "main"}, {"stream", "twist"}, {"rows", rows.size()}, {"duration_s", rows.back().t_us * 1e-6}, {"late_rows", s.late}};
+                       "(the board held the last row's values meanwhile)\n",
+                       r.late, r.rows);
+  Answer a{fmt::format("main stream {} {} rows {} s late {}", kind, r.rows, number(r.duration_s), r.late), {}};
+  a.json = {{"board", "main"}, {"stream", kind}, {"rows", r.rows}, {"duration_s", r.duration_s}, {"late_rows", r.late}};
   return a;
 }
 
@@ -313,42 +225,59 @@ void record(LinkClient& main, const BusSendOptions& o, const io::Streams& stream
 } // namespace
 
 bool is_board_command(const std::string& command) {
-  for (const char* c : {"ping", "identity", "estop", "reset", "param", "stream", "record"})
+  for (const char* c : {"ping", "identity", "estop", "reset", "param", "stream", "record", "set"})
     if (command == c) return true;
   return false;
 }
 
+// a finite number, or a usage error naming `what`
+double finite_number(const std::string& text, const std::string& what) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || text.empty() || !std::isfinite(v)) fail_usage(fmt::format("{}: '{}' is not a finite number", what, text));
+  return v;
+}
+
+bool names_stream_kind(const BusSendOptions& o) { return !o.args.empty() && (o.args[0] == "twist" || o.args[0] == "joints"); }
+
 void check_board_command(const BusSendOptions& o) {
-  if (o.command == "estop" || o.command == "record") require_args(o, 0, 0, "no arguments");
   if (o.command != "stream" && !o.record_file.empty()) fail_usage("--record: only with stream");
-  else if (o.command == "ping" || o.command == "identity" || o.command == "reset") {
+  if (o.command == "estop" || o.command == "record") {
+    require_args(o, 0, 0, "no arguments");
+  } else if (o.command == "ping" || o.command == "identity" || o.command == "reset") {
     require_args(o, 1, 64, "BOARD... (main, leg2.joint1, 'leg*.joint0')");
     (void)all_targets(o.args);
   } else if (o.command == "stream") {
-    require_args(o, 1, 2, "twist [FILE] (t, v, vn, omega rows; - or none for stdin)");
-    if (o.args[0] != "twist") fail_usage(fmt::format("stream {}: expected twist (body twists to the main board)", o.args[0]));
+    require_args(o, 0, 2, "[twist|joints] [FILE] (- or none for stdin)");
+    if (o.args.size() == 2 && !names_stream_kind(o)) fail_usage(fmt::format("stream {}: expected twist or joints before the file", o.args[0]));
+  } else if (o.command == "set") {
+    require_args(o, 3, 3, "BOARD position RAD (a spring joint: leg<l>.joint1 or joint2)");
+    if (o.args[1] != "position") fail_usage(fmt::format("set: '{}': expected position", o.args[1]));
+    for (const auto& t : board_targets(o.args[0]))
+      if (rigfw::node_of(t.address) != 1 && rigfw::node_of(t.address) != 2)
+        fail_usage(fmt::format("set {}: only a spring joint (joint1, joint2) takes a position; the hips steer by the robot's twist", t.name));
+    (void)finite_number(o.args[2], "set");
   } else if (o.command == "param") {
     require_args(o, 2, 3, "get BOARD.NAME, set BOARD.NAME VALUE, save BOARD or list BOARD");
     const std::string& verb = o.args[0];
+    if (verb != "get" && verb != "set" && verb != "save" && verb != "list") fail_usage(fmt::format("param {}: expected get, set, save or list", verb));
     if (verb == "set" && o.args.size() != 3) fail_usage("param set: expected BOARD.NAME VALUE");
     if (verb != "set" && o.args.size() != 2) fail_usage(fmt::format("param {}: expected one BOARD{}", verb, verb == "get" ? ".NAME" : ""));
-    if (verb != "get" && verb != "set" && verb != "save" && verb != "list") fail_usage(fmt::format("param {}: expected get, set, save or list", verb));
     if (verb == "get" || verb == "set") (void)parameter_targets(o.args[1]);
     else (void)board_targets(o.args[1]);
-    if (verb == "set") {
-      char* end = nullptr;
-      const double v = std::strtod(o.args[2].c_str(), &end);
-      if (end != o.args[2].c_str() + o.args[2].size() || o.args[2].empty() || !std::isfinite(v))
-        fail_usage(fmt::format("param set: '{}' is not a finite number", o.args[2]));
-    }
+    if (verb == "set") (void)finite_number(o.args[2], "param set");
   }
 }
 
 int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<Transport>()>& open, const io::Streams& streams) {
   check_board_command(o);
   // a table streamed is read whole and checked before the port is opened
-  std::vector<TwistRow> rows;
-  if (o.command == "stream") rows = read_twist_table(o.args.size() > 1 ? o.args[1] : "-", streams.in, 50'000);
+  std::optional<StreamTable> table;
+  if (o.command == "stream") {
+    const bool named = names_stream_kind(o);
+    const std::string file = named ? (o.args.size() > 1 ? o.args[1] : "-") : (o.args.empty() ? "-" : o.args[0]);
+    table = read_stream_table(named ? o.args[0] : "", file, streams.in, 50'000);
+  }
 
   const std::unique_ptr<Transport> link = open();
   Boards boards(*link, link_options(o));
@@ -413,15 +342,26 @@ int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<T
     }
   } else if (o.command == "stream") {
     LinkClient& main = boards[{"main", rigfw::main_board_address}];
+    const std::string kind = table->joints ? "joints" : "twist";
     if (o.record_file.empty()) {
-      answers.push_back(stream_twist(main, rows, o, streams.err));
+      answers.push_back(stream_answer(kind, play_stream(main, *table, o.lead_s), streams.err));
     } else {
       io::Output out(o.record_file, streams.out);
       TelemetryLog log(out.stream(), false);
       start_telemetry(main, log, o.record_every_ms);
-      answers.push_back(stream_twist(main, rows, o, streams.err));
+      answers.push_back(stream_answer(kind, play_stream(main, *table, o.lead_s), streams.err));
       stop_telemetry(main, log, streams.err);
       out.commit();
+    }
+  } else if (o.command == "set") {
+    // the main board holds the joint there: the leg's schedule carries it
+    LinkClient& main = boards[{"main", rigfw::main_board_address}];
+    for (const auto& t : board_targets(o.args[0])) {
+      const double theta = std::strtod(o.args[2].c_str(), nullptr);
+      std::vector<std::uint8_t> p{static_cast<std::uint8_t>(rigfw::bus_of(t.address) - rigfw::leg_bus_first), rigfw::node_of(t.address)};
+      put_f32(p, theta);
+      (void)main.call(MessageId::joint_position, p, fmt::format("set {} position", t.name));
+      answers.push_back({fmt::format("{} position {}", t.name, number(theta)), {{"board", t.name}, {"position_rad", theta}}});
     }
   } else if (o.command == "record") {
     record(boards[{"main", rigfw::main_board_address}], o, streams);

@@ -6,6 +6,7 @@ target_sources(rig PRIVATE
   src/bus/bus_send.cpp
   src/bus/link_client.cpp
   src/bus/board_commands.cpp
+  src/bus/board_stream.cpp
   src/bus/board_target.cpp
   src/bus/port_name.cpp
   src/bus/served_port.cpp

@@ -180,7 +180,7 @@ std::string WheelLegRobot::to_host() {
 bool WheelLegRobot::waits_for_host() const {
   const Impl& r = *impl_;
   if (!r.host_line.incoming.empty()) return false;
-  if (r.main->twist_stream().starved(r.main->next_tick_us())) return true;
+  if (r.main->stream().starved(r.main->next_tick_us())) return true;
   return r.main->app().telemetry().drive == mainboard::Drive::stop && r.now_us - r.last_host_us >= quiet_wait_us;
 }
 
@@ -226,7 +226,7 @@ WheelLegRobotCounts WheelLegRobot::counts() const {
   WheelLegRobotCounts c;
   const mainboard::HostLineCounts& h = r.main->counts();
   c.host_frames = h.frames, c.bad_host_frames = h.bad_frames, c.routed = h.routed, c.watchdog_stops = h.watchdog_stops;
-  c.stream_late_rows = r.main->twist_stream().late();
+  c.stream_late_rows = r.main->stream().late();
   for (int l = 0; l < legs; ++l)
     c.bus_utilization[l] = r.now_us > 0 ? static_cast<double>(r.leg[std::size_t(l)]->bus.busy_ns()) / (r.now_us * 1e3) : 0;
   return c;

@@ -36,7 +36,7 @@ target_sources(unit_firmware PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/hip_link_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/leg_bus_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/main_board_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/twist_stream_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/timed_stream_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/telemetry_record_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ota_bus_test.cpp)
 target_compile_definitions(unit_firmware PRIVATE RIG_BUS_VECTORS="${CMAKE_SOURCE_DIR}/tests/data/bus"

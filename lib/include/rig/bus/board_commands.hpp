@@ -8,8 +8,11 @@
 //   param set BOARD.NAME VALUE   set (refused while the board is READY or RUNNING: estop first)
 //   param save BOARD             the store written to flash
 //   param list BOARD             every parameter and its value
-//   stream twist [FILE]          a t, v, vn, omega table as timed body twists to the main board
-//                                (mainboard/twist_stream.hpp), sent ahead of its clock by --lead
+//   stream [twist|joints] [FILE] a t, v, vn, omega table as timed body twists to the main board, or
+//                                the legs' references (leg<l>_steer, _wheel, _theta1, _theta2)
+//                                (mainboard/timed_stream.hpp), sent ahead of its clock by --lead
+//   set BOARD position RAD       a spring joint's posture reference, held by the main board
+//   record                       the main board's telemetry as CSV
 // BOARD is a name or a pattern (rig/bus/board_target.hpp).
 #include <functional>
 #include <memory>
