@@ -17,6 +17,7 @@
 
 #include "rig/bus/board_target.hpp"
 #include "rig/bus/link_client.hpp"
+#include "rig/bus/text_script.hpp"
 #include "rig/io/csv.hpp"
 #include "rig/io/error.hpp"
 #include "rig/io/files.hpp"
@@ -24,6 +25,8 @@
 #include "board_stream.hpp"
 #include "payload_bytes.hpp"
 #include "telemetry_log.hpp"
+#include "mainboard/telemetry_record.hpp"
+#include "rigfw/board_state.hpp"
 #include "rigfw/param_messages.hpp"
 
 namespace rig::bus {
@@ -62,6 +65,16 @@ class Boards {
       names_[t.address] = t.name;
     }
     return it->second;
+  }
+
+  //! Waits `d`, keeping the main board's watchdog fed (a keep-alive every 100 ms).
+  void wait(std::chrono::duration<double> d) {
+    LinkClient& main = (*this)[{"main", rigfw::main_board_address}];
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(d);
+    for (auto now = Clock::now(); now < until; now = Clock::now()) {
+      main.listen(std::min<Millis>(Millis(100), std::chrono::duration_cast<Millis>(until - now) + Millis(1)));
+      main.send(MessageId::keep_alive, {});
+    }
   }
 
   //! --stats: the round trips per board, per hop (the main board's own; through a leg bus) and per
@@ -269,18 +282,30 @@ void check_board_command(const BusSendOptions& o) {
   }
 }
 
-int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<Transport>()>& open, const io::Streams& streams) {
-  check_board_command(o);
-  // a table streamed is read whole and checked before the port is opened
-  std::optional<StreamTable> table;
-  if (o.command == "stream") {
-    const bool named = names_stream_kind(o);
-    const std::string file = named ? (o.args.size() > 1 ? o.args[1] : "-") : (o.args.empty() ? "-" : o.args[0]);
-    table = read_stream_table(named ? o.args[0] : "", file, streams.in, 50'000);
-  }
+// the table a stream command names ([twist|joints] [FILE]), read whole
+StreamTable stream_table(const BusSendOptions& o, std::istream& in) {
+  const bool named = names_stream_kind(o);
+  const std::string file = named ? (o.args.size() > 1 ? o.args[1] : "-") : (o.args.empty() ? "-" : o.args[0]);
+  return read_stream_table(named ? o.args[0] : "", file, in, 50'000);
+}
 
-  const std::unique_ptr<Transport> link = open();
-  Boards boards(*link, link_options(o));
+// the main board's next telemetry record, asked for and stopped again
+mainboard::TelemetryRecord telemetry_now(LinkClient& main, Millis timeout) {
+  std::optional<mainboard::TelemetryRecord> got;
+  main.on_unasked([&got](const rigfw::FrameHeader& h, const std::uint8_t* p) {
+    mainboard::TelemetryRecord r;
+    if (h.msg_id == static_cast<std::uint8_t>(MessageId::telemetry) && mainboard::get_telemetry(p, h.len, r)) got = r;
+  });
+  (void)main.call(MessageId::telemetry_rate, u16(40), "expect: telemetry_rate");
+  for (const auto until = Clock::now() + timeout; !got && Clock::now() < until;) main.listen(Millis(10));
+  (void)main.call(MessageId::telemetry_rate, u16(0), "expect: telemetry_rate 0");
+  main.on_unasked(nullptr);
+  if (!got) throw Error(Exit::failed, fmt::format("no telemetry from the main board within {} ms", timeout.count()));
+  return *got;
+}
+
+// one command's answers (record writes its own and answers nothing)
+std::vector<Answer> execute(const BusSendOptions& o, Boards& boards, const StreamTable* table, const io::Streams& streams) {
   std::vector<Answer> answers;
   if (o.command == "ping") {
     for (const auto& t : all_targets(o.args)) {
@@ -366,17 +391,21 @@ int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<T
   } else if (o.command == "record") {
     record(boards[{"main", rigfw::main_board_address}], o, streams);
   }
-  if (!o.stats_file.empty()) {
-    io::Output stats(o.stats_file, streams.out);
-    boards.write_stats(stats.stream());
-    stats.commit();
-  }
-  if (o.command == "record") return 0;
+  return answers;
+}
 
+void write_stats(const BusSendOptions& o, const Boards& boards, const io::Streams& streams) {
+  if (o.stats_file.empty()) return;
+  io::Output stats(o.stats_file, streams.out);
+  boards.write_stats(stats.stream());
+  stats.commit();
+}
+
+void write_answers(const BusSendOptions& o, const std::string& command, std::vector<Answer>& answers, const io::Streams& streams) {
   if (o.json) {
     io::OrderedJson doc;
     doc["schema"] = "rig.bus-send/1";
-    doc["command"] = o.command;
+    doc["command"] = command;
     auto& list = doc["answers"] = io::OrderedJson::array();
     for (auto& a : answers) list.push_back(std::move(a.json));
     io::write_json(streams.out, doc, io::JsonLayout::expanded);
@@ -384,6 +413,102 @@ int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<T
     for (const auto& a : answers) streams.out << a.text << '\n';
   }
   streams.out.flush();
+}
+
+// expect's value now: the main board's drive or a telemetry column, a board's state, or a parameter
+std::string observe(Boards& boards, const BoardTarget& t, const std::string& field, Millis timeout) {
+  const bool main = t.address == rigfw::main_board_address;
+  if (field == "state" || main) {
+    const mainboard::TelemetryRecord r = telemetry_now(boards[{"main", rigfw::main_board_address}], timeout);
+    if (!main) {
+      const auto& leg = r.leg[rigfw::bus_of(t.address) - rigfw::leg_bus_first];
+      return rigfw::state_name(static_cast<rigfw::BoardState>(leg.state[rigfw::node_of(t.address)]));
+    }
+    constexpr const char* drives[] = {"stop", "path", "twist", "pose", "joints"};
+    if (field == "drive") return r.drive < 5 ? drives[r.drive] : fmt::format("{}", r.drive);
+    const std::pair<const char*, float> columns[] = {{"x", r.pose[0]},      {"y", r.pose[1]},      {"theta", r.pose[2]},
+                                                      {"v", r.twist[0]},     {"vn", r.twist[1]},    {"omega", r.twist[2]},
+                                                      {"v_ref", r.twist_ref[0]}, {"vn_ref", r.twist_ref[1]}, {"omega_ref", r.twist_ref[2]}};
+    for (const auto& [name, value] : columns)
+      if (field == name) return number(value);
+    throw Error(Exit::data, fmt::format("expect main {}: the main board has drive, state and x, y, theta, v, vn, omega and their _ref", field));
+  }
+  LinkClient& c = boards[t];
+  const ParamInfo p = find_param(c, t, field);
+  return number(param_value(c, t, p.index, fmt::format("expect {} {}", t.name, field)));
+}
+
+bool matches(const ScriptStep& s, const std::string& got) {
+  if (!s.tolerance) return got == s.value;
+  char* end = nullptr;
+  const double v = std::strtod(got.c_str(), &end);
+  return end == got.c_str() + got.size() && !got.empty() && std::abs(v - std::strtod(s.value.c_str(), nullptr)) <= *s.tolerance;
+}
+
+int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<Transport>()>& open, const io::Streams& streams) {
+  check_board_command(o);
+  // a table streamed is read whole and checked before the port is opened
+  std::optional<StreamTable> table;
+  if (o.command == "stream") table = stream_table(o, streams.in);
+  const std::unique_ptr<Transport> link = open();
+  Boards boards(*link, link_options(o));
+  std::vector<Answer> answers = execute(o, boards, table ? &*table : nullptr, streams);
+  write_stats(o, boards, streams);
+  if (o.command != "record") write_answers(o, o.command, answers, streams);
+  return 0;
+}
+
+int run_board_script(const Script& script, const BusSendOptions& o, const std::function<std::unique_ptr<Transport>()>& open,
+                     const io::Streams& streams) {
+  // every table the script streams, read and checked before the port is opened
+  std::map<std::size_t, StreamTable> tables;
+  for (const ScriptStep& s : script.steps) {
+    if (s.command != "stream") continue;
+    BusSendOptions step = o;
+    step.command = s.command;
+    step.args = s.args;
+    try {
+      tables.emplace(s.line, stream_table(step, streams.in));
+    } catch (const Error& e) {
+      throw Error(e.code(), fmt::format("{} (the stream at line {})", e.what(), s.line), Where{script.name, s.line});
+    }
+  }
+  const std::unique_ptr<Transport> link = open();
+  Boards boards(*link, link_options(o));
+  std::vector<Answer> answers;
+  const Millis timeout(static_cast<long long>(std::ceil(o.timeout_s * 1000)));
+  for (const ScriptStep& s : script.steps) {
+    try {
+      if (s.kind == ScriptStep::Kind::command) {
+        BusSendOptions step = o;
+        step.command = s.command;
+        step.args = s.args;
+        const auto it = tables.find(s.line);
+        for (auto& a : execute(step, boards, it == tables.end() ? nullptr : &it->second, streams)) answers.push_back(std::move(a));
+      } else if (s.kind == ScriptStep::Kind::wait) {
+        boards.wait(std::chrono::duration<double>(s.wait_s));
+      } else {
+        const BoardTarget t = board_targets(s.board).front();
+        const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s.within_s.value_or(o.timeout_s)));
+        std::string got;
+        for (;;) {
+          got = observe(boards, t, s.field, timeout);
+          if (matches(s, got) || Clock::now() >= until) break;
+          boards.wait(std::chrono::milliseconds(50));
+        }
+        if (!matches(s, got))
+          throw Error(Exit::failed, fmt::format("expect {} {} {}{}: {} within {} s", s.board, s.field, s.value,
+                                                s.tolerance ? fmt::format(" ±{}", *s.tolerance) : "", got, s.within_s.value_or(o.timeout_s)));
+        answers.push_back({fmt::format("{} {} {}", t.name, s.field, got), {{"board", t.name}, {"field", s.field}, {"value", got}}});
+        answers.back().json["script_line"] = s.line;
+      }
+    } catch (const Error& e) {
+      if (!e.where().file.empty()) throw;
+      throw Error(e.code(), e.what(), Where{script.name, s.line});
+    }
+  }
+  write_stats(o, boards, streams);
+  write_answers(o, "script", answers, streams);
   return 0;
 }
 

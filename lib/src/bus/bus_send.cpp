@@ -173,6 +173,7 @@ int bus_send(const BusSendOptions& o, const io::Streams& streams) {
   if (!o.script.empty()) {
     io::Input in(o.script, streams.in);
     script = read_script(in.stream(), in.name());
+    if (script->boards) return run_board_script(*script, o, [&] { return open_waiting(o); }, streams);
   }
 
   auto transport = open_waiting(o);

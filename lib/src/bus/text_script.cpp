@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 
 #include "rig/bus/airsat_text.hpp"
+#include "rig/bus/board_commands.hpp"
+#include "rig/bus/board_target.hpp"
 #include "rig/io/error.hpp"
 
 namespace rig::bus {
@@ -69,12 +71,23 @@ class LineReader {
 
 constexpr double longest_wait_s = 3600; // a script's wait or window: never endless
 
-void parse_expect(const LineReader& r, ScriptStep& step) {
-  if (r.size() < 3) r.fail_at(r.col_after_last(), "expect takes FIELD VALUE [±TOL] [within S]");
+void parse_expect(const LineReader& r, ScriptStep& step, bool boards) {
+  const char* form = boards ? "expect takes BOARD FIELD VALUE [±TOL] [within S]" : "expect takes FIELD VALUE [±TOL] [within S]";
+  const std::size_t first = boards ? 2 : 1; // the field's word
+  if (r.size() < first + 2) r.fail_at(r.col_after_last(), form);
   step.kind = ScriptStep::Kind::expect;
-  step.field = r.at(1).text;
-  step.value = r.at(2).text;
-  std::size_t i = 3;
+  if (boards) {
+    step.board = r.at(1).text;
+    try {
+      if (board_targets(step.board).size() != 1) r.fail_at(r.at(1).col, fmt::format("'{}' names several boards: expect asks one", step.board));
+    } catch (const Error& e) {
+      if (e.code() != Exit::usage) throw;
+      r.fail_at(r.at(1).col, e.what());
+    }
+  }
+  step.field = r.at(first).text;
+  step.value = r.at(first + 1).text;
+  std::size_t i = first + 2;
   // an optional tolerance: ±TOL or +-TOL, the value then a number
   if (i < r.size() && (r.at(i).text.rfind("±", 0) == 0 || r.at(i).text.rfind("+-", 0) == 0)) {
     const std::string& t = r.at(i).text;
@@ -88,7 +101,7 @@ void parse_expect(const LineReader& r, ScriptStep& step) {
     char* vend = nullptr;
     const double num = std::strtod(value.c_str(), &vend);
     if (vend != value.c_str() + value.size() || !std::isfinite(num))
-      r.fail_at(r.at(2).col, fmt::format("value is '{}': a tolerance needs a number", value));
+      r.fail_at(r.at(first + 1).col, fmt::format("value is '{}': a tolerance needs a number", value));
     step.tolerance = v;
     ++i;
   }
@@ -97,26 +110,63 @@ void parse_expect(const LineReader& r, ScriptStep& step) {
     if (*step.within_s > longest_wait_s) r.fail_at(r.at(i + 1).col, fmt::format("within {} s: at most {} s", *step.within_s, longest_wait_s));
     i += 2;
   }
-  if (i < r.size()) r.fail_at(r.at(i).col, fmt::format("unexpected '{}': expect takes FIELD VALUE [±TOL] [within S]", r.at(i).text));
+  if (i < r.size()) r.fail_at(r.at(i).col, fmt::format("unexpected '{}': {}", r.at(i).text, form));
+}
+
+// a board command's line (ping leg2.joint1, param get 'leg*.joint0.kp', ...)
+bool is_board_line(const std::vector<Word>& words) {
+  const std::string& head = words.front().text;
+  return (head == "reset" && words.size() > 1) || (head != "reset" && is_board_command(head));
+}
+
+// a board command's arguments checked as bus-send's command line checks them, at the line
+void parse_board_command(const LineReader& r, ScriptStep& step) {
+  step.command = r.at(0).text;
+  for (std::size_t i = 1; i < r.size(); ++i) step.args.push_back(r.at(i).text);
+  BusSendOptions o;
+  o.command = step.command;
+  o.args = step.args;
+  if (o.command == "record") r.fail_at(r.at(0).col, "record: not in a script (it runs until its --duration)");
+  try {
+    check_board_command(o);
+  } catch (const Error& e) {
+    if (e.code() != Exit::usage) throw;
+    r.fail_at(r.at(0).col, e.what());
+  }
 }
 
 } // namespace
 
 Script read_script(std::istream& in, const std::string& name) {
-  Script script{name, {}};
+  Script script;
+  script.name = name;
+  // the lines first: one board command makes it a script of board commands
+  std::vector<std::pair<std::size_t, std::string>> lines;
   std::string raw;
   for (std::size_t n = 1; std::getline(in, raw); ++n) {
     // the comment is no part of the step, nor are the blanks around it
-    const std::string line = raw.substr(0, raw.find('#'));
-    auto words = words_of(line);
+    std::string line = raw.substr(0, raw.find('#'));
+    const auto words = words_of(line);
     if (words.empty()) continue;
+    if (is_board_line(words)) script.boards = true;
+    lines.emplace_back(n, std::move(line));
+  }
+  if (in.bad()) fail_io(fmt::format("{}: read failed", name));
+  for (const auto& [n, line] : lines) {
+    auto words = words_of(line);
     const std::size_t end_col = line.find_last_not_of(blanks) + 2;
     const LineReader r(script.name, n, words, end_col);
     ScriptStep step;
     step.line = n;
     step.text = line.substr(words.front().col - 1, end_col - words.front().col);
     const std::string& head = words.front().text;
-    if (is_airsat_command(head)) {
+    if (script.boards && is_board_line(words)) {
+      parse_board_command(r, step);
+    } else if (script.boards && is_airsat_command(head)) {
+      r.fail_at(words.front().col, fmt::format("'{}' is an Airsat text command, in a script of board commands: expected a board command, "
+                                                "wait or expect",
+                                                head));
+    } else if (is_airsat_command(head)) {
       if (words.size() > 1) r.fail_at(words[1].col, fmt::format("unexpected '{}': {} takes no argument", words[1].text, head));
       step.command = head;
     } else if (head == "wait") {
@@ -125,13 +175,13 @@ Script read_script(std::istream& in, const std::string& name) {
       if (step.wait_s > longest_wait_s) r.fail_at(words[1].col, fmt::format("wait {} s: at most {} s", step.wait_s, longest_wait_s));
       if (words.size() > 2) r.fail_at(words[2].col, fmt::format("unexpected '{}': wait takes one number of seconds", words[2].text));
     } else if (head == "expect") {
-      parse_expect(r, step);
+      parse_expect(r, step, script.boards);
     } else {
-      r.fail_at(words.front().col, fmt::format("unknown step '{}': expected start, stop, reset, state, wait or expect", head));
+      r.fail_at(words.front().col,
+                fmt::format("unknown step '{}': expected start, stop, reset, state, wait or expect, or a board command (ping, param, ...)", head));
     }
     script.steps.push_back(std::move(step));
   }
-  if (in.bad()) fail_io(fmt::format("{}: read failed", name));
   return script;
 }
 

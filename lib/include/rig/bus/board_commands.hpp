@@ -25,9 +25,18 @@ namespace rig::bus {
 
 //! One of the names above.
 bool is_board_command(const std::string& command);
+//! The command's arguments checked as far as they can be without the port (usage errors, 2).
+void check_board_command(const BusSendOptions& options);
 //! Checks the command's arguments and reads its table (usage errors 2, a bad table 65, the table
 //! missing 66), then opens the port with `open` and runs it; writes the answers (text, or JSON
 //! with --json) only when all succeeded. No answer or a refusal: 1.
 int board_command(const BusSendOptions& options, const std::function<std::unique_ptr<Transport>()>& open, const io::Streams& streams);
+
+struct Script;
+//! Runs a script of board commands (rig/bus/text_script.hpp): its tables read first, then each step
+//! in turn; the answers and the expects' values written when all passed. A failure names the
+//! script's file and line (exit 1).
+int run_board_script(const Script& script, const BusSendOptions& options, const std::function<std::unique_ptr<Transport>()>& open,
+                     const io::Streams& streams);
 
 } // namespace rig::bus
