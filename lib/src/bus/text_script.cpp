@@ -131,7 +131,15 @@ void parse_board_command(const LineReader& r, ScriptStep& step) {
     check_board_command(o);
   } catch (const Error& e) {
     if (e.code() != Exit::usage) throw;
-    r.fail_at(r.at(0).col, e.what());
+    // at the argument the message quotes, else at the command
+    const std::string what = e.what();
+    std::size_t col = r.at(0).col;
+    for (std::size_t i = 1; i < r.size(); ++i)
+      if (what.find("'" + r.at(i).text + "'") != std::string::npos) {
+        col = r.at(i).col;
+        break;
+      }
+    r.fail_at(col, what);
   }
 }
 

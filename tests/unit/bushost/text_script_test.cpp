@@ -63,7 +63,8 @@ TEST_CASE("the tolerance ±0 on a word is refused: a tolerance needs a number") 
 }
 
 TEST_CASE("malformed lines: the line, the column and what was expected") {
-  CHECK(error_of("start\nlaunch\n") == "bus-send: s.txt:2:1: unknown step 'launch': expected start, stop, reset, state, wait or expect");
+  CHECK(error_of("start\nlaunch\n") ==
+        "bus-send: s.txt:2:1: unknown step 'launch': expected start, stop, reset, state, wait or expect, or a board command (ping, param, ...)");
   CHECK(error_of("wait\n") == "bus-send: s.txt:1:5: missing wait's seconds (a number >= 0)");
   CHECK(error_of("wait soon\n") == "bus-send: s.txt:1:6: wait's seconds is 'soon': expected a number >= 0");
   CHECK(error_of("wait 1e9\n") == "bus-send: s.txt:1:6: wait 1000000000 s: at most 3600 s");
@@ -72,5 +73,7 @@ TEST_CASE("malformed lines: the line, the column and what was expected") {
   CHECK(error_of("expect v 1 ±x\n") == "bus-send: s.txt:1:12: tolerance is '±x': expected ±TOL with TOL a number >= 0");
   CHECK(error_of("expect v 1 within\n") == "bus-send: s.txt:1:18: missing within's seconds (a number >= 0)");
   CHECK(error_of("expect v 1 within 2 more\n") == "bus-send: s.txt:1:21: unexpected 'more': expect takes FIELD VALUE [±TOL] [within S]");
-  CHECK(error_of("reset now\n") == "bus-send: s.txt:1:7: unexpected 'now': reset takes no argument");
+  // reset with an argument is a board command: its board must be one
+  CHECK(error_of("reset now\n") ==
+        "bus-send: s.txt:1:7: 'now' names no board: expected main or leg<0-3>.joint<0-2>, or a pattern of them with * and ? (leg*.joint0)");
 }
