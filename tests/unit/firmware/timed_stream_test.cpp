@@ -84,17 +84,21 @@ std::vector<std::uint8_t> row(std::uint32_t t_us, float v, float omega, std::uin
   p[16] = flags;
   return p;
 }
+using rigfw::LinkResult;
+using rigfw::MessageId;
+
+// the whole robot's boards, and the host greeted by the main board
+struct Greeted {
+  leg_bus_test::Robot r;
+  leg_bus_test::Host h{r};
+  std::size_t main = h.add(rigfw::main_board_address);
+  Greeted() { REQUIRE(h.greet(main) == LinkResult::greeted); }
+};
 } // namespace
 
 TEST_CASE("twist stream through the main board: rows answered with its state, driven on its clock, a lost answer not taken twice") {
-  using leg_bus_test::Host;
-  using leg_bus_test::Robot;
-  using rigfw::LinkResult;
-  using rigfw::MessageId;
-  Robot r;
-  Host h(r);
-  const std::size_t main = h.add(rigfw::main_board_address);
-  REQUIRE(h.greet(main) == LinkResult::greeted);
+  Greeted g;
+  auto& [r, h, main] = g;
   r.run_for(100'000);
   REQUIRE(h.ask(main, MessageId::twist_stream, row(0, 0.2f, 0, mainboard::stream_first)).first == LinkResult::done);
   REQUIRE(h.payload.size() == 7);
@@ -128,14 +132,8 @@ TEST_CASE("twist stream through the main board: rows answered with its state, dr
 }
 
 TEST_CASE("joint stream through the main board: each leg's steer, wheel and posture driven as given; twist rows then refused") {
-  using leg_bus_test::Host;
-  using leg_bus_test::Robot;
-  using rigfw::LinkResult;
-  using rigfw::MessageId;
-  Robot r;
-  Host h(r);
-  const std::size_t main = h.add(rigfw::main_board_address);
-  REQUIRE(h.greet(main) == LinkResult::greeted);
+  Greeted g;
+  auto& [r, h, main] = g;
   r.run_for(100'000);
   // every leg steered to 0.5 rad with its wheel at 0.2 m/s, its joints at 0.1 and -0.2 rad, from t = 0 on
   const auto joint_row = [](std::uint32_t t_us, std::uint8_t flags) {
@@ -169,14 +167,8 @@ TEST_CASE("joint stream through the main board: each leg's steer, wheel and post
 }
 
 TEST_CASE("joint position: a spring joint's posture reference held by the main board; a hip or a bad angle refused") {
-  using leg_bus_test::Host;
-  using leg_bus_test::Robot;
-  using rigfw::LinkResult;
-  using rigfw::MessageId;
-  Robot r;
-  Host h(r);
-  const std::size_t main = h.add(rigfw::main_board_address);
-  REQUIRE(h.greet(main) == LinkResult::greeted);
+  Greeted g;
+  auto& [r, h, main] = g;
   const auto position = [](std::uint8_t leg, std::uint8_t joint, float theta) {
     std::vector<std::uint8_t> p(6);
     p[0] = leg, p[1] = joint;
