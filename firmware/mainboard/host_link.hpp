@@ -119,6 +119,7 @@ class HostLink final : public rigfw::LinkHandler {
       using Take = typename TimedStream<S>::Take;
       const Take took = stream_.push(now_us_, next_tick_us_, rigfw::detail::get_u32(payload), kind, v, payload[4 + 4 * n]);
       if (took == Take::full) return rigfw::link_refusal(rigfw::Fault::queue_full, TimedStream<S>::capacity);
+      if (took == Take::not_started) return rigfw::link_refusal(rigfw::Fault::no_stream, 0);
       if (took != Take::taken) return rigfw::link_refusal(rigfw::Fault::bad_payload, static_cast<uint8_t>(took));
     }
     return rigfw::link_data(rigfw::MessageId::stream_state,

@@ -38,17 +38,21 @@ struct TelemetryRecord {
   } leg[wheel_leg_count];
 };
 
-//! When the host wants records: every period_ms (0: never), counted by seq.
+//! When the host wants records: every period_ms (0: never), counted by seq (1, 2, ..., never 0).
+//! Records go at the app's ticks, so a period that is not a whole number of ticks is kept on
+//! average: a record is due at the first tick at or after its time.
 struct TelemetrySchedule {
   uint16_t period_ms = 0;
-  uint32_t last_us = 0;
-  uint16_t seq = 0;
+  uint32_t next_us = 0;
+  uint16_t seq = 0; //!< the last record's; 0: none since the rate was set
   //! A record is due at `now_us` (the first at once).
   bool due(uint32_t now_us) {
     if (period_ms == 0) return false;
-    if (seq != 0 && static_cast<uint32_t>(now_us - last_us) < uint32_t(period_ms) * 1000u) return false;
-    last_us = now_us;
-    ++seq;
+    const uint32_t period_us = uint32_t(period_ms) * 1000u;
+    if (seq != 0 && static_cast<int32_t>(now_us - next_us) < 0) return false;
+    // the next one's time; a schedule fallen a whole period behind starts again from now
+    next_us = seq != 0 && static_cast<int32_t>(now_us - next_us) < static_cast<int32_t>(period_us) ? next_us + period_us : now_us + period_us;
+    seq = static_cast<uint16_t>(seq == 0xFFFF ? 1 : seq + 1);
     return true;
   }
 };

@@ -30,11 +30,15 @@ class TimedStream {
   static constexpr uint8_t max_values = joint_values;
   using Values = S[max_values];
 
-  enum class Take : uint8_t { taken, full, out_of_order, not_started };
+  enum class Take : uint8_t { taken, full, out_of_order, not_started, too_late };
+
+  //! The latest row time a stream takes: its clock is an int32 of microseconds (35 min).
+  static constexpr uint32_t max_t_us = 0x7FFFFFFFu;
 
   //! A row at stream time `t_us` of `kind` (its values_of(kind) values); `next_tick_us`: when the
   //! app ticks next (a first row's origin). A row of another kind than its stream's is out of order.
   Take push(uint32_t now_us, uint32_t next_tick_us, uint32_t t_us, StreamKind kind, const S* values, uint8_t flags) {
+    if (t_us > max_t_us) return Take::too_late;
     if ((flags & stream_first) != 0) {
       count_ = 0;
       head_ = 0;

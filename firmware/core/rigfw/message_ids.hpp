@@ -117,6 +117,8 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(refused_in_state, 0x20)  /* detail: the board state (rigfw/board_state.hpp) */  \
   X(board_faulted, 0x21)     /* detail: the latched fault (rigfw/leg_fault.hpp) */  \
   X(queue_full, 0x22)        /* detail: the queue's capacity; sent again later */   \
+  X(no_stream, 0x23)         /* a stream's row with none open: never started, ended, \
+                                or cancelled by a stop or the host watchdog */       \
   X(unknown_parameter, 0x30) /* an index past the store's count */                  \
   X(read_only, 0x31)                                                                \
   X(out_of_range, 0x32)      /* a value outside the parameter's limits */           \

@@ -42,6 +42,9 @@ struct Answer {
   io::OrderedJson json;
 };
 
+// the main board's fields an expect may ask: its drive, and telemetry columns
+constexpr const char* main_fields[] = {"drive", "x", "y", "theta", "v", "vn", "omega", "v_ref", "vn_ref", "omega_ref"};
+
 using payload::get_u16;
 using payload::get_u32;
 using payload::put_f32;
@@ -221,21 +224,27 @@ void stop_telemetry(LinkClient& main, TelemetryLog& log, std::ostream& err) {
   err << fmt::format("bus-send: {} telemetry records{}\n", log.rows(), log.missed() > 0 ? fmt::format(", {} lost on the link", log.missed()) : "");
 }
 
-void record(LinkClient& main, const BusSendOptions& o, const io::Streams& streams) {
+void record(Boards& boards, const BusSendOptions& o, const io::Streams& streams) {
   const InterruptScope scope;
+  LinkClient& main = boards[{"main", rigfw::main_board_address}];
   TelemetryLog log(streams.out, true);
   start_telemetry(main, log, o.record_every_ms);
   const auto end = o.duration_s > 0 ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.duration_s))
                                     : Clock::time_point::max();
-  // keep-alives every 100 ms hold off the main board's watchdog
-  while (interrupted == 0 && Clock::now() < end) {
-    main.listen(std::min<Millis>(Millis(100), std::chrono::duration_cast<Millis>(end - Clock::now()) + Millis(1)));
-    main.send(MessageId::keep_alive, {});
-  }
+  // in slices, so a signal ends it within 100 ms, the watchdog fed meanwhile
+  while (interrupted == 0 && Clock::now() < end)
+    boards.wait(std::min<Clock::duration>(std::chrono::milliseconds(100), end - Clock::now()));
   stop_telemetry(main, log, streams.err);
 }
 
 } // namespace
+
+void check_expect_field(const std::string& board, const std::string& field) {
+  if (board_targets(board).front().address != rigfw::main_board_address) return; // state, or a parameter the board lists
+  for (const char* f : main_fields)
+    if (field == f) return;
+  fail_usage(fmt::format("expect main {}: the main board has drive, x, y, theta, v, vn, omega, v_ref, vn_ref and omega_ref", field));
+}
 
 bool is_board_command(const std::string& command) {
   for (const char* c : {"ping", "identity", "estop", "reset", "param", "stream", "record", "set"})
@@ -389,7 +398,7 @@ std::vector<Answer> execute(const BusSendOptions& o, Boards& boards, const Strea
       answers.push_back({fmt::format("{} position {}", t.name, number(theta)), {{"board", t.name}, {"position_rad", theta}}});
     }
   } else if (o.command == "record") {
-    record(boards[{"main", rigfw::main_board_address}], o, streams);
+    record(boards, o, streams);
   }
   return answers;
 }
@@ -415,7 +424,7 @@ void write_answers(const BusSendOptions& o, const std::string& command, std::vec
   streams.out.flush();
 }
 
-// expect's value now: the main board's drive or a telemetry column, a board's state, or a parameter
+// expect's value now: the main board's drive or a telemetry column, a leg board's state, or a parameter
 std::string observe(Boards& boards, const BoardTarget& t, const std::string& field, Millis timeout) {
   const bool main = t.address == rigfw::main_board_address;
   if (field == "state" || main) {
@@ -426,12 +435,9 @@ std::string observe(Boards& boards, const BoardTarget& t, const std::string& fie
     }
     constexpr const char* drives[] = {"stop", "path", "twist", "pose", "joints"};
     if (field == "drive") return r.drive < 5 ? drives[r.drive] : fmt::format("{}", r.drive);
-    const std::pair<const char*, float> columns[] = {{"x", r.pose[0]},      {"y", r.pose[1]},      {"theta", r.pose[2]},
-                                                      {"v", r.twist[0]},     {"vn", r.twist[1]},    {"omega", r.twist[2]},
-                                                      {"v_ref", r.twist_ref[0]}, {"vn_ref", r.twist_ref[1]}, {"omega_ref", r.twist_ref[2]}};
-    for (const auto& [name, value] : columns)
-      if (field == name) return number(value);
-    throw Error(Exit::data, fmt::format("expect main {}: the main board has drive, state and x, y, theta, v, vn, omega and their _ref", field));
+    const float values[] = {r.pose[0], r.pose[1], r.pose[2], r.twist[0], r.twist[1], r.twist[2], r.twist_ref[0], r.twist_ref[1], r.twist_ref[2]};
+    for (std::size_t k = 1; k < std::size(main_fields); ++k)
+      if (field == main_fields[k]) return number(values[k - 1]);
   }
   LinkClient& c = boards[t];
   const ParamInfo p = find_param(c, t, field);

@@ -84,6 +84,15 @@ void LinkClient::greet() {
 }
 
 LinkReply LinkClient::call(rigfw::MessageId id, std::span<const std::uint8_t> payload, const std::string& what) {
+  rigfw::Fault refusal = rigfw::Fault::none;
+  LinkReply r = call(id, payload, what, refusal);
+  if (refusal != rigfw::Fault::none)
+    throw Error(Exit::failed, fmt::format("{}: the board refused it: {} (detail {})", what, rigfw::fault_name(refusal), r.payload.empty() ? 0 : r.payload[0]));
+  return r;
+}
+
+LinkReply LinkClient::call(rigfw::MessageId id, std::span<const std::uint8_t> payload, const std::string& what, rigfw::Fault& refusal) {
+  refusal = rigfw::Fault::none;
   if (payload.size() > rigfw::max_payload_bytes) throw Error(Exit::data, fmt::format("{}: a payload of {} bytes (at most 240)", what, payload.size()));
   if (!end_.greeted()) greet();
   ++counters_.requests;
@@ -104,7 +113,10 @@ LinkReply LinkClient::call(rigfw::MessageId id, std::span<const std::uint8_t> pa
         counters_.round_trip_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sent).count());
         return reply;
       case LinkResult::refused:
-        throw Error(Exit::failed, fmt::format("{}: the board refused it: {} (detail {})", what, rigfw::fault_name(fault), detail));
+        refusal = fault;
+        reply.id = rigfw::MessageId::nack;
+        reply.payload = {detail};
+        return reply;
       case LinkResult::uncertain:
         ++counters_.restarts;
         throw Error(Exit::failed, fmt::format("{}: the board restarted before answering; the request was executed at most "

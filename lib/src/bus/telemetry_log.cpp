@@ -18,7 +18,16 @@ namespace {
 double decimal(float v) { return std::strtod(fmt::format("{}", v).c_str(), nullptr); }
 } // namespace
 
-TelemetryLog::TelemetryLog(std::ostream& out, bool live) : csv_(out, io::CsvWriter::Options{0, 32u << 20, live, false}) {
+TelemetryLog::TelemetryLog(std::ostream& out, bool live) : csv_(out, io::CsvWriter::Options{0, 32u << 20, live, false}) {}
+
+void TelemetryLog::finish() {
+  header();
+  csv_.finish();
+}
+
+void TelemetryLog::header() {
+  if (headed_) return;
+  headed_ = true;
   std::vector<std::string> names{"t", "host_t", "x", "y", "theta", "v", "vn", "omega", "v_ref", "vn_ref", "omega_ref", "drive", "fault_stop"};
   for (int l = 0; l < mainboard::wheel_leg_count; ++l) {
     for (const char* c : {"steer", "wheel", "theta1", "theta2", "board0", "board1", "board2", "board0_t", "board1_t", "board2_t"})
@@ -32,8 +41,9 @@ void TelemetryLog::frame(const rigfw::FrameHeader& h, const std::uint8_t* payloa
   if (h.src != rigfw::main_board_address || h.msg_id != static_cast<std::uint8_t>(rigfw::MessageId::telemetry) ||
       !mainboard::get_telemetry(payload, h.len, r))
     return;
-  // records the link lost, by their sequence numbers
-  if (rows_ > 0) missed_ += static_cast<std::uint16_t>(h.seq - last_seq_ - 1);
+  header();
+  // records the link lost, by their sequence numbers (0 is never one)
+  if (rows_ > 0) missed_ += static_cast<std::uint16_t>(h.seq - last_seq_ - 1) - (h.seq < last_seq_ ? 1 : 0);
   last_seq_ = h.seq;
   const double host_t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::vector<double> row{r.board_us / 1e6, host_t};

@@ -14,16 +14,19 @@ namespace rig::bus {
 
 class TelemetryLog {
  public:
-  //! Writes the header at once; `live`: every row flushed as it is written.
+  //! `live`: every row flushed as it is written. The header goes out with the first row (or at
+  //! finish), so a recording the board never answered writes nothing.
   TelemetryLog(std::ostream& out, bool live);
   //! A frame from the main board: a telemetry record becomes a row; anything else is not counted.
   void frame(const rigfw::FrameHeader& h, const std::uint8_t* payload);
-  void finish() { csv_.finish(); }
+  void finish();
   [[nodiscard]] std::uint64_t rows() const { return rows_; }
   [[nodiscard]] std::uint64_t missed() const { return missed_; }
 
  private:
+  void header();
   io::CsvWriter csv_;
+  bool headed_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::uint64_t rows_ = 0, missed_ = 0;
   std::uint16_t last_seq_ = 0;

@@ -50,6 +50,7 @@ class LineReader {
   [[nodiscard]] std::size_t size() const { return words_.size(); }
   [[nodiscard]] const Word& at(std::size_t i) const { return words_[i]; }
   [[nodiscard]] std::size_t col_after_last() const { return end_col_; }
+  [[nodiscard]] bool script_on_stdin() const { return name_ == "-" || name_ == "<stdin>"; }
 
   // word i as a finite number >= 0 (of seconds, a tolerance), else an error naming `what`
   [[nodiscard]] double non_negative(std::size_t i, const char* what) const {
@@ -87,6 +88,14 @@ void parse_expect(const LineReader& r, ScriptStep& step, bool boards) {
   }
   step.field = r.at(first).text;
   step.value = r.at(first + 1).text;
+  if (boards) {
+    try {
+      check_expect_field(step.board, step.field);
+    } catch (const Error& e) {
+      if (e.code() != Exit::usage) throw;
+      r.fail_at(r.at(first).col, e.what());
+    }
+  }
   std::size_t i = first + 2;
   // an optional tolerance: ±TOL or +-TOL, the value then a number
   if (i < r.size() && (r.at(i).text.rfind("±", 0) == 0 || r.at(i).text.rfind("+-", 0) == 0)) {
@@ -127,6 +136,9 @@ void parse_board_command(const LineReader& r, ScriptStep& step) {
   o.command = step.command;
   o.args = step.args;
   if (o.command == "record") r.fail_at(r.at(0).col, "record: not in a script (it runs until its --duration)");
+  if (o.command == "stream" && (o.args.empty() || o.args.back() == "-" || (o.args.size() == 1 && (o.args[0] == "twist" || o.args[0] == "joints"))) &&
+      r.script_on_stdin())
+    r.fail_at(r.at(0).col, "stream from standard input in a script read from standard input: expected the table's file");
   try {
     check_board_command(o);
   } catch (const Error& e) {

@@ -1,6 +1,7 @@
 // Seeded faults on an emulated board's host link (link_faults.hpp).
 #include "link_faults.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 #include <fmt/format.h>
@@ -24,16 +25,18 @@ LinkFaultSpec parse_link_faults(const std::string& text) {
     if (key == "drop" && number && v >= 0 && v <= 1) s.drop = v;
     else if (key == "flip" && number && v >= 0 && v <= 1) s.flip = v;
     else if (key == "delay" && number && v >= 0 && v <= 10) s.delay_s = v;
-    else if (key == "seed" && number && v >= 0 && v == static_cast<double>(static_cast<std::uint64_t>(v))) s.seed = static_cast<std::uint64_t>(v);
+    else if (key == "seed" && number && v >= 0 && v < 1.8e19 && v == std::floor(v)) s.seed = static_cast<std::uint64_t>(v);
+    else if (key == "way" && (value == "both" || value == "in" || value == "out")) s.to_board = value != "out", s.to_host = value != "in";
     else
-      fail_usage(fmt::format("--link-faults: '{}': expected drop=P or flip=P (P from 0 to 1), delay=S (0 to 10 s) or seed=N, "
-                             "separated by commas",
+      fail_usage(fmt::format("--link-faults: '{}': expected drop=P or flip=P (P from 0 to 1), delay=S (0 to 10 s), seed=N or "
+                             "way=both|in|out, separated by commas",
                              item));
   }
   return s;
 }
 
 std::string LinkFaults::pass(Direction d, std::string_view bytes, double t_s) {
+  if (!(d == to_board ? spec_.to_board : spec_.to_host)) return std::string(bytes);
   Way& w = way_[d];
   std::uniform_real_distribution<double> p(0, 1);
   for (char c : bytes) {
@@ -45,8 +48,9 @@ std::string LinkFaults::pass(Direction d, std::string_view bytes, double t_s) {
       ++dropped_;
       continue;
     }
-    if (spec_.flip > 0 && p(rng_) < spec_.flip) {
-      const auto bit = std::uniform_int_distribution<std::size_t>(0, unit.size() * 8 - 1)(rng_);
+    // a bit of the unit before its end (a flipped end would join it to the next)
+    if (spec_.flip > 0 && p(rng_) < spec_.flip && unit.size() >= 2) {
+      const auto bit = std::uniform_int_distribution<std::size_t>(0, (unit.size() - 1) * 8 - 1)(rng_);
       unit[bit / 8] = static_cast<char>(unit[bit / 8] ^ (1 << (bit % 8)));
       ++flipped_;
     }

@@ -1,10 +1,10 @@
 #pragma once
-// sim-run --serve --link-faults drop=P,flip=P,delay=S[,seed=N]: faults on the emulated board's host
-// link, seeded, in both directions. The bytes are judged a unit at a time, a unit being what ends
+// sim-run --serve --link-faults drop=P,flip=P,delay=S[,seed=N][,way=both|in|out]: faults on the
+// emulated board's host link, seeded, in both directions or one (in: to the board; out: to the host). The bytes are judged a unit at a time, a unit being what ends
 // with a frame's 0x00 on a binary link or a newline on a text one (a unit is held until its end
 // has come): each is
-// lost with probability `drop`, has one random bit flipped with probability `flip`, and arrives
-// `delay` seconds of emulated time late.
+// lost with probability `drop`, has one random bit flipped with probability `flip` (not in the
+// byte that ends it), and arrives `delay` seconds of emulated time late.
 #include <cstdint>
 #include <deque>
 #include <random>
@@ -17,11 +17,12 @@ namespace rig::sim {
 struct LinkFaultSpec {
   double drop = 0, flip = 0, delay_s = 0;
   std::uint64_t seed = 1;
+  bool to_board = true, to_host = true; //!< the ways that have the faults
   char unit_end = '\0'; //!< what ends a unit: a frame's 0x00 (the binary link), or '\n' (Airsat's text lines)
   [[nodiscard]] bool any() const { return drop > 0 || flip > 0 || delay_s > 0; }
 };
 
-//! Parses "drop=P,flip=P,delay=S,seed=N" (any of them, in any order); a usage error otherwise.
+//! Parses "drop=P,flip=P,delay=S,seed=N,way=W" (any of them, in any order); a usage error otherwise.
 LinkFaultSpec parse_link_faults(const std::string& text);
 
 class LinkFaults {

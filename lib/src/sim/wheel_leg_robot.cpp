@@ -55,12 +55,17 @@ struct WheelLegRobot::Impl {
   righal::Serial* lines[legs] = {};
   std::unique_ptr<mainboard::MainBoard<float>> main;
   righost::Serial host_line;
-  std::uint32_t now_us = 0;
-  std::uint32_t last_host_us = 0;
+  std::uint64_t now_us = 0;       // emulated time (the boards' 32-bit clocks wrap as on the robot)
+  std::uint64_t last_host_us = 0; // when the host's last bytes came
   std::uint32_t step_us;
 
   Impl(const WheelLegModel& model, double x0, double y0, double th0)
       : m(model), plant(model), step_us(static_cast<std::uint32_t>(std::llround(model.boards.physics_step_s * 1e6))) {
+    // the boards and buses run every 10 us: a physics step must be a whole number of them
+    if (step_us % board_step_us != 0 || std::abs(step_us * 1e-6 - model.boards.physics_step_s) > 1e-12)
+      fail_data(fmt::format("boards.physics_step_s is {} s: the emulated boards (--serve) expected a whole number of 10 us steps",
+                            model.boards.physics_step_s),
+                Where{model.name});
     const auto baud = static_cast<std::uint32_t>(m.boards.leg_bus_baud);
     const auto stance = kin::posture_to_joints(m.kin, kin::Posture{m.stance_height_m, 0, 0});
     const joint::Gains<double> gains[2] = {wheel_leg_joint_gains(m, 0), wheel_leg_joint_gains(m, 1)};
@@ -146,14 +151,15 @@ struct WheelLegRobot::Impl {
 
   void step() {
     sense();
-    for (std::uint32_t end = now_us + step_us; now_us != end; now_us += board_step_us) {
+    for (std::uint32_t k = 0; k < step_us / board_step_us; ++k, now_us += board_step_us) {
       if (!host_line.incoming.empty()) last_host_us = now_us;
+      const auto clock = static_cast<std::uint32_t>(now_us); // a board's microsecond clock
       for (auto& b : leg) b->bus.advance(now_us);
-      main->poll(now_us, host_line, lines);
+      main->poll(clock, host_line, lines);
       for (auto& b : leg) {
-        b->hip.run(now_us);
-        b->joint[0].run(now_us);
-        b->joint[1].run(now_us);
+        b->hip.run(clock);
+        b->joint[0].run(clock);
+        b->joint[1].run(clock);
       }
     }
     actuate();
@@ -166,7 +172,7 @@ WheelLegRobot::WheelLegRobot(const WheelLegModel& m, double x0_m, double y0_m, d
 WheelLegRobot::~WheelLegRobot() = default;
 
 void WheelLegRobot::step() { impl_->step(); }
-double WheelLegRobot::time_s() const { return impl_->now_us * 1e-6; }
+double WheelLegRobot::time_s() const { return static_cast<double>(impl_->now_us) / 1e6; }
 double WheelLegRobot::step_s() const { return impl_->step_us * 1e-6; }
 
 void WheelLegRobot::from_host(std::string_view bytes) { impl_->host_line.incoming.insert(impl_->host_line.incoming.end(), bytes.begin(), bytes.end()); }
@@ -228,7 +234,7 @@ WheelLegRobotCounts WheelLegRobot::counts() const {
   c.host_frames = h.frames, c.bad_host_frames = h.bad_frames, c.routed = h.routed, c.watchdog_stops = h.watchdog_stops;
   c.stream_late_rows = r.main->stream().late();
   for (int l = 0; l < legs; ++l)
-    c.bus_utilization[l] = r.now_us > 0 ? static_cast<double>(r.leg[std::size_t(l)]->bus.busy_ns()) / (r.now_us * 1e3) : 0;
+    c.bus_utilization[l] = r.now_us > 0 ? static_cast<double>(r.leg[std::size_t(l)]->bus.busy_ns()) / (static_cast<double>(r.now_us) * 1e3) : 0;
   return c;
 }
 

@@ -72,7 +72,7 @@ void write_summary(std::ostream& out, const ServedRun& r, const std::string& mod
   j["duration_s"] = r.duration_s;
   j["final_pose"] = {{"x", r.x_m}, {"y", r.y_m}, {"theta", r.theta_rad}};
   j["host_line"] = {{"frames", r.counts.host_frames}, {"bad_frames", r.counts.bad_host_frames}, {"routed", r.counts.routed},
-                    {"watchdog_stops", r.counts.watchdog_stops}, {"twist_rows_late", r.counts.stream_late_rows}};
+                    {"watchdog_stops", r.counts.watchdog_stops}, {"stream_rows_late", r.counts.stream_late_rows}};
   j["leg_bus_utilization"] = r.counts.bus_utilization;
   io::Json columns = io::Json::array();
   for (const auto& c : r.columns) columns.push_back({{"name", c.name}, {"unit", c.unit}});

@@ -43,3 +43,18 @@ TEST_CASE("crc32c: eight bytes a step gives the bit-by-bit register for every le
     CHECK((rigfw::crc32c_update(reg, d.data() + cut, n - cut) ^ rigfw::crc32c_xorout) == whole);
   }
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+TEST_CASE("crc32c: the host's crc32 instruction, where the processor has it, gives the bit-by-bit register") {
+  if (!rigfw::detail::crc32c_has_sse42) {
+    MESSAGE("crc32c: this processor has no SSE 4.2; the tables are used");
+    return;
+  }
+  std::mt19937_64 rng(rig::test::seed());
+  for (size_t n = 0; n <= 300; ++n) {
+    std::vector<uint8_t> d(n);
+    for (auto& b : d) b = static_cast<uint8_t>(rng());
+    CHECK((rigfw::detail::crc32c_update_sse42(rigfw::crc32c_init, d.data(), n) ^ rigfw::crc32c_xorout) == crc32c_bitwise(d));
+  }
+}
+#endif

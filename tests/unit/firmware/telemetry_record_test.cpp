@@ -15,7 +15,9 @@ TEST_CASE("telemetry record: every field read back as written") {
   for (int k = 0; k < 3; ++k) r.pose[k] = 0.5f + k, r.twist[k] = -1.25f * k, r.twist_ref[k] = 3.0f + k;
   r.drive = 2, r.fault_stop = 1;
   for (int l = 0; l < 4; ++l) {
-    r.leg[l] = {0.1f * l, 0.2f * l, -0.3f * l, 0.4f, {std::uint8_t(l), 2, 3}, {std::uint32_t(l), 1000u + l, 0xFFFFFFFFu}};
+    // every field its own value, so a field written in another's place shows
+    r.leg[l] = {0.1f * l + 0.01f, 0.2f * l + 0.02f, -0.3f * l - 0.03f, 0.4f + l, {std::uint8_t(l), std::uint8_t(2 + l), std::uint8_t(7 + l)},
+                {std::uint32_t(l) + 5u, 1000u + l, 0xFFFFFFF0u + l}};
   }
   std::uint8_t wire[mainboard::telemetry_record_bytes];
   REQUIRE(mainboard::put_telemetry(wire, r) == mainboard::telemetry_record_bytes);
@@ -26,11 +28,13 @@ TEST_CASE("telemetry record: every field read back as written") {
   CHECK((back.drive == 2 && back.fault_stop == 1));
   for (int l = 0; l < 4; ++l) {
     CHECK(back.leg[l].steer == r.leg[l].steer);
+    CHECK(back.leg[l].wheel == r.leg[l].wheel);
     CHECK(back.leg[l].theta1 == r.leg[l].theta1);
     CHECK(back.leg[l].theta2 == r.leg[l].theta2);
-    CHECK(back.leg[l].state[0] == r.leg[l].state[0]);
-    CHECK(back.leg[l].at_us[1] == r.leg[l].at_us[1]);
-    CHECK(back.leg[l].at_us[2] == r.leg[l].at_us[2]);
+    for (int b = 0; b < 3; ++b) {
+      CHECK(back.leg[l].state[b] == r.leg[l].state[b]);
+      CHECK(back.leg[l].at_us[b] == r.leg[l].at_us[b]);
+    }
   }
   CHECK_FALSE(mainboard::get_telemetry(wire, sizeof wire - 1, back));
 }
@@ -72,9 +76,12 @@ TEST_CASE("telemetry: records every period asked, unasked, while requests get th
   CHECK(pongs == 50);
   CHECK(records.size() >= 10);
   MESSAGE("telemetry: " << records.size() << " records seen between pings");
+  // at the rate asked: records 80 ms apart on the board's clock, as many as their seqs say
   for (std::size_t k = 1; k < records.size(); ++k) {
-    CHECK(records[k].board_us - records[k - 1].board_us >= 80'000u);
-    CHECK(static_cast<std::uint16_t>(seqs[k] - seqs[k - 1]) >= 1);
+    const std::uint32_t gap = records[k].board_us - records[k - 1].board_us;
+    const std::uint16_t n = static_cast<std::uint16_t>(seqs[k] - seqs[k - 1]);
+    CHECK(n >= 1);
+    CHECK(gap == 80'000u * n);
   }
   for (const auto& rec : records)
     for (const auto& leg : rec.leg) CHECK(leg.state[1] == static_cast<std::uint8_t>(rigfw::BoardState::running));

@@ -56,6 +56,7 @@ TEST_CASE("twist stream: its clock starts at the next tick; linear between rows;
 TEST_CASE("twist stream: a full queue, a row out of order, a row without a stream and a late row") {
   TimedStream<float> s;
   CHECK(push(s, 0, 0, 5, 0, 0, 0, 0) == Take::not_started);
+  CHECK(push(s, 0, 0, 0x80000000u, 0, 0, 0, mainboard::stream_first) == Take::too_late); // past the int32 clock
   REQUIRE(push(s, 0, 0, 0, 0, 0, 0, mainboard::stream_first) == Take::taken);
   CHECK(push(s, 0, 0, 0, 0, 0, 0, 0) == Take::out_of_order); // not after the last
   for (std::uint32_t k = 1; k < TimedStream<float>::capacity; ++k) REQUIRE(push(s, 0, 0, k * 1000, 0, 0, 0, 0) == Take::taken);
@@ -147,10 +148,13 @@ TEST_CASE("joint stream through the main board: each leg's steer, wheel and post
     return p;
   };
   REQUIRE(h.ask(main, MessageId::joint_stream, joint_row(0, mainboard::stream_first)).first == LinkResult::done);
-  REQUIRE(h.ask(main, MessageId::joint_stream, joint_row(1'000'000, mainboard::stream_last)).first == LinkResult::done);
-  // a twist row in a joint stream is out of order
-  REQUIRE(h.ask(main, MessageId::twist_stream, row(2'000'000, 0.1f, 0, 0)).first == LinkResult::refused);
+  // a twist row in a joint stream is out of order (the stream still open)
+  REQUIRE(h.ask(main, MessageId::twist_stream, row(500'000, 0.1f, 0, 0)).first == LinkResult::refused);
   CHECK(h.last_fault == rigfw::Fault::bad_payload);
+  REQUIRE(h.ask(main, MessageId::joint_stream, joint_row(1'000'000, mainboard::stream_last)).first == LinkResult::done);
+  // after the last row, nothing more: no stream is open
+  REQUIRE(h.ask(main, MessageId::joint_stream, joint_row(2'000'000, 0)).first == LinkResult::refused);
+  CHECK(h.last_fault == rigfw::Fault::no_stream);
   r.run_for(300'000);
   CHECK(r.main->app().telemetry().drive == mainboard::Drive::joints);
   for (const auto& l : r.leg) {

@@ -64,5 +64,21 @@ TEST_CASE("link faults: text lines are the units on a text link; the spec parsed
   CHECK(s.delay_s == 0.002);
   CHECK(s.seed == 9);
   CHECK(s.drop == 0.1);
-  for (const char* bad : {"drop=2", "lose=0.1", "delay=-1", "seed=1.5", "drop"}) CHECK_THROWS_AS(rig::sim::parse_link_faults(bad), rig::Error);
+  for (const char* bad : {"drop=2", "lose=0.1", "delay=-1", "seed=1.5", "seed=1e20", "drop", "way=up"})
+    CHECK_THROWS_AS(rig::sim::parse_link_faults(bad), rig::Error);
+}
+
+TEST_CASE("link faults: one way only; a flip never touches the byte that ends a frame") {
+  LinkFaultSpec spec = rig::sim::parse_link_faults("flip=1,way=out");
+  LinkFaults f(spec);
+  const std::string frame = std::string("\x01\x02", 2) + std::string(1, '\0');
+  CHECK(f.pass(LinkFaults::to_board, frame, 0) == frame); // in: untouched
+  for (int k = 0; k < 200; ++k) {
+    const std::string out = f.pass(LinkFaults::to_host, frame, 0);
+    REQUIRE(out.size() == 3);
+    CHECK(out[2] == '\0');
+    CHECK(out.substr(0, 2) != frame.substr(0, 2));
+  }
+  // a unit of its end alone has no bit to flip: it passes
+  CHECK(f.pass(LinkFaults::to_host, std::string(1, '\0'), 0) == std::string(1, '\0'));
 }

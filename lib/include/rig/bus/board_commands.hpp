@@ -25,6 +25,10 @@ namespace rig::bus {
 
 //! One of the names above.
 bool is_board_command(const std::string& command);
+//! A script's expect of `field` on `board` checked as far as it can be without the port: the main
+//! board's fields are known (drive and its telemetry columns); a leg board's are state and its
+//! parameters, which it lists itself. A usage error otherwise.
+void check_expect_field(const std::string& board, const std::string& field);
 //! The command's arguments checked as far as they can be without the port (usage errors, 2).
 void check_board_command(const BusSendOptions& options);
 //! Checks the command's arguments and reads its table (usage errors 2, a bad table 65, the table

@@ -50,6 +50,9 @@ class LinkClient {
   //! ("param_set leg0.joint1"). Errors (1): no answer; a NACK (its fault named); a restart of the
   //! board after an unanswered attempt (executed at most once, not sent again).
   LinkReply call(rigfw::MessageId id, std::span<const std::uint8_t> payload, const std::string& what);
+  //! The same, but a NACK is returned (its fault in `refusal`, the reply's id nack) instead of
+  //! thrown, for a caller that acts on it (a full queue: send again later).
+  LinkReply call(rigfw::MessageId id, std::span<const std::uint8_t> payload, const std::string& what, rigfw::Fault& refusal);
   //! A request to the peer sent once, not answered (a streamed reference).
   void send(rigfw::MessageId id, std::span<const std::uint8_t> payload);
   //! Good frames that answer no request (a board's telemetry) go to `handler` from now on.

@@ -20,7 +20,7 @@ namespace rig::sim {
 //! What the robot's main board has counted.
 struct WheelLegRobotCounts {
   std::uint64_t host_frames = 0, bad_host_frames = 0, routed = 0, watchdog_stops = 0;
-  std::uint64_t stream_late_rows = 0;
+  std::uint64_t stream_late_rows = 0; //!< the last timed stream's rows that came after their time
   double bus_utilization[4] = {};
 };
 
