@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     app.add_option("--hold-speed", job.hold_speed_mps, "a wheel slower than this (m/s) holds its hip angle")
         ->check(rig::cli::non_negative_number())->capture_default_str();
     rig::cli::add_precision_option(app, job.precision);
+    app.add_flag("-u,--unbuffered", job.unbuffered, "flush every row as it is written (without it, what is held goes out whenever the input would wait)");
     app.add_flag("-v,--verbose", verbose, "print the summary of flagged rows even when stderr is not a terminal");
     app.footer(R"(Examples:
   printf 't,v,vn,omega\n0,0.5,0,0\n0.1,0,0.5,0\n' | kin-solve

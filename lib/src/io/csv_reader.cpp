@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 
 #include "rig/io/csv.hpp"
+
+#include <poll.h>
 #include "rig/io/flag_checks.hpp"
 
 namespace rig::io {
@@ -18,6 +20,13 @@ namespace {
 // only be paged in for nothing (1 MiB was 256 page faults per program start); it is not zeroed,
 // as a reader made per input (a fuzz target's) would spend its time clearing it
 constexpr std::size_t chunk_bytes = 64u << 10;
+
+// the descriptor has bytes to read now (unknown, -1: no)
+bool readable_now(int fd) {
+  if (fd < 0) return false;
+  pollfd p{fd, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0 && (p.revents & (POLLIN | POLLHUP)) != 0;
+}
 
 // trim blanks and a trailing carriage return around a field
 std::string_view trim(std::string_view s, std::size_t& lead) {
@@ -94,6 +103,7 @@ bool CsvReader::read_line(std::string_view& line) {
     std::streambuf* sb = in_.rdbuf();
     std::streamsize avail = sb->in_avail();
     if (avail <= 0) {
+      if (wait_hook_ && !readable_now(wait_fd_)) wait_hook_();
       if (sb->sgetc() == std::char_traits<char>::eof()) {
         eof_ = true;
         continue;
@@ -102,6 +112,11 @@ bool CsvReader::read_line(std::string_view& line) {
     }
     end_ = static_cast<std::size_t>(sb->sgetn(buffer_.get(), std::min<std::streamsize>(avail, static_cast<std::streamsize>(chunk_bytes))));
   }
+}
+
+void CsvReader::on_wait(std::function<void()> hook, int fd) {
+  wait_hook_ = std::move(hook);
+  wait_fd_ = fd;
 }
 
 void CsvReader::parse_header(std::string_view line) {

@@ -343,6 +343,15 @@ void CsvWriter::write_spill() {
   spill_ = nullptr;
 }
 
+void CsvWriter::flush_pending() {
+  if (options_.hold_all) return;
+  drain();
+  streaming_ = true;
+  write_out();
+  out_.flush();
+  if (!out_) fail_io("cannot write the output");
+}
+
 void CsvWriter::finish() {
   drain();
   if (buf_->worker.joinable()) {

@@ -16,7 +16,10 @@ int solve(const SolveOptions& options, std::istream& in, const std::string& in_n
   if (!(options.hold_speed_mps >= 0)) fail_usage("--hold-speed must be 0 or more");
   const Model model = load_model(options.model);
   io::CsvReader reader(in, in_name);
-  io::CsvWriter writer(out, io::CsvWriter::Options{.precision = options.precision, .hold_all = options.hold_whole_output});
+  io::CsvWriter writer(out, io::CsvWriter::Options{.precision = options.precision, .flush_each_row = options.unbuffered,
+                                                   .hold_all = options.hold_whole_output});
+  // a live input: what is written so far goes out whenever the next read would wait
+  if (!options.hold_whole_output) reader.on_wait([&writer] { writer.flush_pending(); }, options.input_fd);
   if (options.posture)
     return options.inverse ? detail::inverse_posture(model, reader, writer, provenance)
                            : detail::forward_posture(model, reader, writer, provenance);
@@ -30,6 +33,7 @@ int kin_solve(const KinSolveOptions& options, const io::Streams& streams) {
   // a regular file is whole from the start: hold the table until its last row has passed
   SolveOptions job = options.solve;
   job.hold_whole_output = in.is_regular_file() && out.streams();
+  job.input_fd = in.is_stdin() ? 0 : -1;
   const int status = solve(job, in.stream(), in.name(), out.stream(), streams.err, streams.provenance);
   out.commit();
   return status;

@@ -1,6 +1,7 @@
 #pragma once
 // CSV tables of numbers (doc/design.md, Data contracts): a header of names, '#' comments, rows.
 #include <cstddef>
+#include <functional>
 #include <cstdio>
 #include <iosfwd>
 #include <memory>
@@ -43,6 +44,11 @@ class CsvReader {
   //! Asks next() to check that this column strictly increases from row to row.
   void require_increasing(std::size_t column);
 
+  //! `hook` runs before a read that would wait for input not yet there (a live pipe's): a program
+  //! flushes what it holds then, so a pipeline has no buffer between its ends. `fd`: the input's
+  //! descriptor, polled to tell; -1 when unknown (the hook then runs before every read that finds
+  //! the stream's buffer empty).
+  void on_wait(std::function<void()> hook, int fd);
   //! Reads the next row; false at the end of the input.
   bool next();
   //! The current row's values, in header order.
@@ -65,6 +71,8 @@ class CsvReader {
   std::istream& in_;
   std::string name_;
   Options options_;
+  std::function<void()> wait_hook_;
+  int wait_fd_ = -1;
   std::unique_ptr<char[]> buffer_; // chunk_bytes, left uninitialised: only what a refill read is used
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
@@ -114,6 +122,9 @@ class alignas(64) CsvWriter {
   void row(std::initializer_list<double> values) { row(std::span<const double>(values.begin(), values.size())); }
   //! Writes everything held and flushes the stream; throws an I/O error if the write fails.
   void finish();
+  //! Writes out what is held so far and flushes the stream (nothing with hold_all: that table goes
+  //! out whole at finish); for a program whose input is about to wait.
+  void flush_pending();
   [[nodiscard]] std::size_t rows_written() const noexcept { return rows_; }
 
  private:

@@ -27,6 +27,8 @@ struct SolveOptions {
   //! Write nothing before the whole input has passed (for a regular file, whose last row may
   //! be bad): a failure then leaves the output empty instead of partial.
   bool hold_whole_output = false;
+  bool unbuffered = false; //!< -u: every row flushed as it is written
+  int input_fd = -1;       //!< the input's descriptor, when known: what is held is flushed whenever a read of it would wait
 };
 
 //! kin-solve's options: the job and its table's files ("-": the streams).
