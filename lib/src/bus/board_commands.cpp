@@ -291,11 +291,11 @@ void check_board_command(const BusSendOptions& o) {
   }
 }
 
-// the table a stream command names ([twist|joints] [FILE]), read whole
-StreamTable stream_table(const BusSendOptions& o, std::istream& in) {
+// the table a stream command names ([twist|joints] [FILE]): a file read whole, a live input's header
+std::unique_ptr<StreamSource> stream_source(const BusSendOptions& o, std::istream& in) {
   const bool named = names_stream_kind(o);
   const std::string file = named ? (o.args.size() > 1 ? o.args[1] : "-") : (o.args.empty() ? "-" : o.args[0]);
-  return read_stream_table(named ? o.args[0] : "", file, in, 50'000);
+  return std::make_unique<StreamSource>(named ? o.args[0] : "", file, in, 50'000);
 }
 
 // the main board's next telemetry record, asked for and stopped again
@@ -314,7 +314,7 @@ mainboard::TelemetryRecord telemetry_now(LinkClient& main, Millis timeout) {
 }
 
 // one command's answers (record writes its own and answers nothing)
-std::vector<Answer> execute(const BusSendOptions& o, Boards& boards, const StreamTable* table, const io::Streams& streams) {
+std::vector<Answer> execute(const BusSendOptions& o, Boards& boards, StreamSource* table, const io::Streams& streams) {
   std::vector<Answer> answers;
   if (o.command == "ping") {
     for (const auto& t : all_targets(o.args)) {
@@ -376,7 +376,7 @@ std::vector<Answer> execute(const BusSendOptions& o, Boards& boards, const Strea
     }
   } else if (o.command == "stream") {
     LinkClient& main = boards[{"main", rigfw::main_board_address}];
-    const std::string kind = table->joints ? "joints" : "twist";
+    const std::string kind = table->joints() ? "joints" : "twist";
     if (o.record_file.empty()) {
       answers.push_back(stream_answer(kind, play_stream(main, *table, o.lead_s), streams.err));
     } else {
@@ -454,11 +454,11 @@ bool matches(const ScriptStep& s, const std::string& got) {
 int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<Transport>()>& open, const io::Streams& streams) {
   check_board_command(o);
   // a table streamed is read whole and checked before the port is opened
-  std::optional<StreamTable> table;
-  if (o.command == "stream") table = stream_table(o, streams.in);
+  std::unique_ptr<StreamSource> table;
+  if (o.command == "stream") table = stream_source(o, streams.in);
   const std::unique_ptr<Transport> link = open();
   Boards boards(*link, link_options(o));
-  std::vector<Answer> answers = execute(o, boards, table ? &*table : nullptr, streams);
+  std::vector<Answer> answers = execute(o, boards, table.get(), streams);
   write_stats(o, boards, streams);
   if (o.command != "record") write_answers(o, o.command, answers, streams);
   return 0;
@@ -467,14 +467,14 @@ int board_command(const BusSendOptions& o, const std::function<std::unique_ptr<T
 int run_board_script(const Script& script, const BusSendOptions& o, const std::function<std::unique_ptr<Transport>()>& open,
                      const io::Streams& streams) {
   // every table the script streams, read and checked before the port is opened
-  std::map<std::size_t, StreamTable> tables;
+  std::map<std::size_t, std::unique_ptr<StreamSource>> tables;
   for (const ScriptStep& s : script.steps) {
     if (s.command != "stream") continue;
     BusSendOptions step = o;
     step.command = s.command;
     step.args = s.args;
     try {
-      tables.emplace(s.line, stream_table(step, streams.in));
+      tables.emplace(s.line, stream_source(step, streams.in));
     } catch (const Error& e) {
       throw Error(e.code(), fmt::format("{} (the stream at line {})", e.what(), s.line), Where{script.name, s.line});
     }
@@ -490,7 +490,7 @@ int run_board_script(const Script& script, const BusSendOptions& o, const std::f
         step.command = s.command;
         step.args = s.args;
         const auto it = tables.find(s.line);
-        for (auto& a : execute(step, boards, it == tables.end() ? nullptr : &it->second, streams)) answers.push_back(std::move(a));
+        for (auto& a : execute(step, boards, it == tables.end() ? nullptr : it->second.get(), streams)) answers.push_back(std::move(a));
       } else if (s.kind == ScriptStep::Kind::wait) {
         boards.wait(std::chrono::duration<double>(s.wait_s));
       } else {

@@ -122,9 +122,15 @@ void parse_expect(const LineReader& r, ScriptStep& step, bool boards) {
   if (i < r.size()) r.fail_at(r.at(i).col, fmt::format("unexpected '{}': {}", r.at(i).text, form));
 }
 
-// a board command's line (ping leg2.joint1, param get 'leg*.joint0.kp', ...)
+// a board command's line (ping leg2.joint1, param get 'leg*.joint0.kp', ...), or an expect of a
+// board's field (expect leg2.joint1 state running)
 bool is_board_line(const std::vector<Word>& words) {
   const std::string& head = words.front().text;
+  if (head == "expect") {
+    if (words.size() < 4) return false;
+    const std::string& b = words[1].text;
+    return b == "main" || (b.rfind("leg", 0) == 0 && b.find(".joint") != std::string::npos);
+  }
   return (head == "reset" && words.size() > 1) || (head != "reset" && is_board_command(head));
 }
 
@@ -180,7 +186,7 @@ Script read_script(std::istream& in, const std::string& name) {
     step.line = n;
     step.text = line.substr(words.front().col - 1, end_col - words.front().col);
     const std::string& head = words.front().text;
-    if (script.boards && is_board_line(words)) {
+    if (script.boards && head != "expect" && is_board_line(words)) {
       parse_board_command(r, step);
     } else if (script.boards && is_airsat_command(head)) {
       r.fail_at(words.front().col, fmt::format("'{}' is an Airsat text command, in a script of board commands: expected a board command, "
