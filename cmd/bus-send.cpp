@@ -10,7 +10,7 @@
 
 int main(int argc, char** argv) {
   return rig::cli::run_program("bus-send", [&] {
-    CLI::App app{"bus-send: commands and scripts to a board over a tty, a pty or TCP"};
+    CLI::App app{"bus-send: commands, scripts and streams to a board over a tty, a pty or TCP"};
     app.footer(R"(examples:
   bus-send -p /dev/ttyACM0 --text start             start the Airsat board, print its answer
   bus-send -p 16c0:0483 --text state --json         ask the board on that USB id for its state
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   bus-send -p robot set 'leg*.joint1' position 0.1   the upper joints' posture reference
   bus-send -p robot record --duration 30 > telemetry.csv   the main board's telemetry, ready for log-plot
 exit status: 0 ok, 1 the board did not answer or refused (a script's expect failed), 2 usage,
-65 bad script, 66 no such port, 74 I/O error)");
+65 bad script or table, 66 no such port or file, 74 I/O error)");
     app.fallthrough();
     app.require_subcommand(0, 1);
     rig::bus::BusSendOptions o;
@@ -73,7 +73,7 @@ exit status: 0 ok, 1 the board did not answer or refused (a script's expect fail
     record->add_option("--duration", o.duration_s, "seconds to record (default: until interrupted)")->check(rig::cli::number_between(0.001, 1e6));
     for (auto* sub : {stream, record})
       sub->add_option("--every", o.record_every_ms, "a telemetry record every MS milliseconds")->check(rig::cli::integer_between(40, 60000))->capture_default_str();
-    auto* script = app.add_subcommand("script", "run a script: one step a line (start, stop, reset, state, wait S, expect FIELD VALUE [±TOL] [within S])");
+    auto* script = app.add_subcommand("script", "run a script: one step a line: Airsat's (start, stop, reset, state, wait S, expect FIELD VALUE [±TOL] [within S]) or board commands (ping ..., param ..., wait S, expect BOARD FIELD VALUE [±TOL] [within S])");
     script->add_option("file", o.script, "the script; - for standard input")->required();
     rig::cli::parse(app, argc, argv);
 

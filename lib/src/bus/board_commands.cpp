@@ -22,6 +22,7 @@
 #include "rig/io/error.hpp"
 #include "rig/io/files.hpp"
 #include "rig/io/json_writer.hpp"
+#include "board_clients.hpp"
 #include "board_stream.hpp"
 #include "payload_bytes.hpp"
 #include "telemetry_log.hpp"
@@ -57,83 +58,6 @@ LinkOptions link_options(const BusSendOptions& o) {
   return {Millis(static_cast<long long>(std::ceil(o.timeout_s * 1000))), o.retries + 1};
 }
 
-// the boards' clients, one per address, made when first asked
-class Boards {
- public:
-  Boards(Transport& link, LinkOptions options) : link_(link), options_(options) {}
-  LinkClient& operator[](const BoardTarget& t) {
-    auto it = clients_.find(t.address);
-    if (it == clients_.end()) {
-      it = clients_.try_emplace(t.address, link_, t.address, options_, fresh_session()).first;
-      names_[t.address] = t.name;
-    }
-    return it->second;
-  }
-
-  //! Waits `d`, keeping the main board's watchdog fed (a keep-alive every 100 ms).
-  void wait(std::chrono::duration<double> d) {
-    LinkClient& main = (*this)[{"main", rigfw::main_board_address}];
-    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(d);
-    for (auto now = Clock::now(); now < until; now = Clock::now()) {
-      main.listen(std::min<Millis>(Millis(100), std::chrono::duration_cast<Millis>(until - now) + Millis(1)));
-      main.send(MessageId::keep_alive, {});
-    }
-  }
-
-  //! --stats: the round trips per board, per hop (the main board's own; through a leg bus) and per
-  //! leg bus, as rig.bus-stats/1.
-  void write_stats(std::ostream& out) const {
-    io::OrderedJson doc;
-    doc["schema"] = "rig.bus-stats/1";
-    doc["unit"] = "us";
-    std::map<std::string, std::vector<double>> hop, bus;
-    auto& boards = doc["boards"] = io::OrderedJson::object();
-    for (const auto& [address, c] : clients_) {
-      const std::vector<double>& rt = c.counters().round_trip_us;
-      const std::string& name = names_.at(address);
-      boards[name] = summary(rt, c.counters());
-      const bool main = address == rigfw::main_board_address;
-      auto& h = hop[main ? "host-main" : "host-main-leg"];
-      h.insert(h.end(), rt.begin(), rt.end());
-      if (!main) {
-        auto& b = bus[fmt::format("leg{}", rigfw::bus_of(address) - rigfw::leg_bus_first)];
-        b.insert(b.end(), rt.begin(), rt.end());
-      }
-    }
-    auto& hops = doc["hops"] = io::OrderedJson::object();
-    for (const auto& [name, rt] : hop) hops[name] = summary(rt, {});
-    auto& buses = doc["buses"] = io::OrderedJson::object();
-    for (const auto& [name, rt] : bus) buses[name] = summary(rt, {});
-    io::write_json(out, doc, io::JsonLayout::expanded);
-  }
-
- private:
-  // p50, p90, p99, max and a histogram of round trips (bins' upper edges in us, the last open)
-  static io::OrderedJson summary(std::vector<double> rt, const LinkCounters& c) {
-    io::OrderedJson j;
-    j["count"] = rt.size();
-    if (c.attempts > 0) j["attempts"] = c.attempts, j["restarts"] = c.restarts;
-    if (rt.empty()) return j;
-    std::sort(rt.begin(), rt.end());
-    const auto at = [&](double q) { return rt[static_cast<std::size_t>(q * static_cast<double>(rt.size() - 1) + 0.5)]; };
-    j["p50"] = at(0.5), j["p90"] = at(0.9), j["p99"] = at(0.99), j["max"] = rt.back();
-    constexpr double edges[] = {50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000, 100000};
-    auto& h = j["histogram"] = io::OrderedJson::array();
-    std::size_t k = 0;
-    for (double e : edges) {
-      std::size_t n = 0;
-      for (; k < rt.size() && rt[k] <= e; ++k) ++n;
-      h.push_back({{"le", e}, {"count", n}});
-    }
-    h.push_back({{"le", "inf"}, {"count", rt.size() - k}});
-    return j;
-  }
-
-  Transport& link_;
-  LinkOptions options_;
-  std::map<std::uint8_t, LinkClient> clients_;
-  std::map<std::uint8_t, std::string> names_;
-};
 
 // a parameter's index on a board, by its name in the board's own list
 struct ParamInfo {
@@ -213,20 +137,25 @@ struct InterruptScope {
 };
 
 // the main board's records to `log` from now on
+// the main board's records every `ms` to `handler` (0 and no handler: none any more)
+void telemetry_rate(LinkClient& main, std::uint16_t ms, std::function<void(const rigfw::FrameHeader&, const std::uint8_t*)> handler) {
+  if (handler) main.on_unasked(std::move(handler));
+  (void)main.call(MessageId::telemetry_rate, u16(ms), fmt::format("telemetry_rate {}", ms));
+  if (ms == 0) main.on_unasked(nullptr);
+}
+
 void start_telemetry(LinkClient& main, TelemetryLog& log, int every_ms) {
-  main.on_unasked([&log](const rigfw::FrameHeader& h, const std::uint8_t* p) { log.frame(h, p); });
-  (void)main.call(MessageId::telemetry_rate, u16(static_cast<std::uint16_t>(every_ms)), "record: telemetry_rate");
+  telemetry_rate(main, static_cast<std::uint16_t>(every_ms), [&log](const rigfw::FrameHeader& h, const std::uint8_t* p) { log.frame(h, p); });
 }
 void stop_telemetry(LinkClient& main, TelemetryLog& log, std::ostream& err) {
-  (void)main.call(MessageId::telemetry_rate, u16(0), "record: telemetry_rate 0");
-  main.on_unasked(nullptr);
+  telemetry_rate(main, 0, nullptr);
   log.finish();
   err << fmt::format("bus-send: {} telemetry records{}\n", log.rows(), log.missed() > 0 ? fmt::format(", {} lost on the link", log.missed()) : "");
 }
 
 void record(Boards& boards, const BusSendOptions& o, const io::Streams& streams) {
   const InterruptScope scope;
-  LinkClient& main = boards[{"main", rigfw::main_board_address}];
+  LinkClient& main = boards.main();
   TelemetryLog log(streams.out, true);
   start_telemetry(main, log, o.record_every_ms);
   const auto end = o.duration_s > 0 ? Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.duration_s))
@@ -301,14 +230,12 @@ std::unique_ptr<StreamSource> stream_source(const BusSendOptions& o, std::istrea
 // the main board's next telemetry record, asked for and stopped again
 mainboard::TelemetryRecord telemetry_now(LinkClient& main, Millis timeout) {
   std::optional<mainboard::TelemetryRecord> got;
-  main.on_unasked([&got](const rigfw::FrameHeader& h, const std::uint8_t* p) {
+  telemetry_rate(main, 40, [&got](const rigfw::FrameHeader& h, const std::uint8_t* p) {
     mainboard::TelemetryRecord r;
     if (h.msg_id == static_cast<std::uint8_t>(MessageId::telemetry) && mainboard::get_telemetry(p, h.len, r)) got = r;
   });
-  (void)main.call(MessageId::telemetry_rate, u16(40), "expect: telemetry_rate");
   for (const auto until = Clock::now() + timeout; !got && Clock::now() < until;) main.listen(Millis(10));
-  (void)main.call(MessageId::telemetry_rate, u16(0), "expect: telemetry_rate 0");
-  main.on_unasked(nullptr);
+  telemetry_rate(main, 0, nullptr);
   if (!got) throw Error(Exit::failed, fmt::format("no telemetry from the main board within {} ms", timeout.count()));
   return *got;
 }
@@ -338,7 +265,7 @@ std::vector<Answer> execute(const BusSendOptions& o, Boards& boards, StreamSourc
     }
   } else if (o.command == "estop") {
     // the broadcast: the main board stops its app and every leg bus ahead of its schedule
-    LinkClient& main = boards[{"main", rigfw::main_board_address}];
+    LinkClient& main = boards.main();
     (void)main.call(MessageId::emergency_stop, {}, "estop");
     answers.push_back({"estop sent: the robot and every leg board stopped", {{"board", "main"}, {"estop", true}}});
   } else if (o.command == "reset") {
@@ -375,7 +302,7 @@ std::vector<Answer> execute(const BusSendOptions& o, Boards& boards, StreamSourc
       }
     }
   } else if (o.command == "stream") {
-    LinkClient& main = boards[{"main", rigfw::main_board_address}];
+    LinkClient& main = boards.main();
     const std::string kind = table->joints() ? "joints" : "twist";
     if (o.record_file.empty()) {
       answers.push_back(stream_answer(kind, play_stream(main, *table, o.lead_s), streams.err));
@@ -389,7 +316,7 @@ std::vector<Answer> execute(const BusSendOptions& o, Boards& boards, StreamSourc
     }
   } else if (o.command == "set") {
     // the main board holds the joint there: the leg's schedule carries it
-    LinkClient& main = boards[{"main", rigfw::main_board_address}];
+    LinkClient& main = boards.main();
     for (const auto& t : board_targets(o.args[0])) {
       const double theta = std::strtod(o.args[2].c_str(), nullptr);
       std::vector<std::uint8_t> p{static_cast<std::uint8_t>(rigfw::bus_of(t.address) - rigfw::leg_bus_first), rigfw::node_of(t.address)};
@@ -428,7 +355,7 @@ void write_answers(const BusSendOptions& o, const std::string& command, std::vec
 std::string observe(Boards& boards, const BoardTarget& t, const std::string& field, Millis timeout) {
   const bool main = t.address == rigfw::main_board_address;
   if (field == "state" || main) {
-    const mainboard::TelemetryRecord r = telemetry_now(boards[{"main", rigfw::main_board_address}], timeout);
+    const mainboard::TelemetryRecord r = telemetry_now(boards.main(), timeout);
     if (!main) {
       const auto& leg = r.leg[rigfw::bus_of(t.address) - rigfw::leg_bus_first];
       return rigfw::state_name(static_cast<rigfw::BoardState>(leg.state[rigfw::node_of(t.address)]));
