@@ -60,7 +60,7 @@ CLI::App* add_airsat(CLI::App& app, rig::sim::AirsatRunOptions& o, bool& cutoff,
       ->type_name("PORT");
   airsat->add_option("--pace", pace, "with --serve: emulated time paced to the wall clock (real), by a factor, or unpaced (none)")
       ->capture_default_str();
-  airsat->add_option("--link-faults", serve.link_faults, "with --serve: seeded faults on the host link: drop=P,flip=P,delay=S[,seed=N]");
+  airsat->add_option("--link-faults", serve.link_faults, "with --serve: seeded faults on the host link: drop=P,flip=P,delay=S[,seed=N][,way=both|in|out]")->type_name("FAULTS");
   airsat->add_option("--idle-exit", serve.idle_exit_s, "with --serve: end after S wall-clock seconds without a byte from the host (0: never)")
       ->check(rig::cli::number_between(0, 1e6))->capture_default_str();
   return airsat;
@@ -123,9 +123,10 @@ CLI::App* add_wheel_leg(CLI::App& app, rig::sim::WheelLegRunOptions& o, WheelLeg
       ->type_name("PORT");
   wl->add_option("--pace", pace, "with --serve: emulated time paced to the wall clock (real), by a factor, or unpaced (none)")->capture_default_str();
   wl->add_option("--idle-exit", serve.idle_exit_s, "with --serve: end after S wall-clock seconds without a byte from the host (0: never)")
-      ->check(CLI::NonNegativeNumber);
-  wl->add_option("--max-time", serve.max_time_s, "with --serve: end at S seconds of emulated time (0: never)")->check(CLI::NonNegativeNumber);
-  wl->add_option("--link-faults", serve.link_faults, "with --serve: seeded faults on the host link: drop=P,flip=P,delay=S[,seed=N]");
+      ->check(rig::cli::number_between(0, 1e6))->type_name("S")->capture_default_str();
+  wl->add_option("--max-time", serve.max_time_s, "with --serve: end at S seconds of emulated time (0: never)")
+      ->check(rig::cli::number_between(0, 1e9))->type_name("S")->capture_default_str();
+  wl->add_option("--link-faults", serve.link_faults, "with --serve: seeded faults on the host link: drop=P,flip=P,delay=S[,seed=N][,way=both|in|out]")->type_name("FAULTS");
   return wl;
 }
 
