@@ -19,7 +19,7 @@ namespace rigfw {
 
 //! The kinds of journal entry; the numbers are stable (they are in the flash of every board).
 enum class BootEntry : uint8_t {
-  test_requested = 1, //!< a verified image waits in the secondary slot
+  test_requested = 1, //!< a verified image waits in the secondary slot (argument bit 0: the host confirms it)
   swap_begin = 2,     //!< the bootloader swaps the slots for a test (argument: sectors)
   step_done = 3,      //!< swap step `argument` is complete (three steps a sector)
   swap_done = 4,      //!< the new image is in the primary slot, not yet booted
@@ -45,6 +45,7 @@ struct BootState {
   uint16_t sectors = 0;    //!< sectors the current swap moves
   uint16_t steps_done = 0; //!< swap steps complete
   uint32_t next_entry = 0; //!< offset (from the journal's start) of the first free word
+  bool host_confirms = false; //!< the image to test waits for the host's confirm after its self-test
 };
 
 namespace detail {
@@ -58,7 +59,10 @@ constexpr void apply_boot_entry(BootState& s, BootEntry kind, uint16_t arg, uint
   const bool swap_complete = swap_running && s.steps_done == 3u * s.sectors;
   switch (kind) {
     case BootEntry::test_requested:
-      if (s.phase == BootPhase::idle) s.phase = BootPhase::test_pending;
+      if (s.phase == BootPhase::idle) {
+        s.phase = BootPhase::test_pending;
+        s.host_confirms = (arg & 1u) != 0;
+      }
       break;
     case BootEntry::swap_begin:
     case BootEntry::revert_begin:
@@ -123,9 +127,19 @@ inline righal::FlashResult append_boot_entry(righal::Flash& flash, const OtaLayo
   return righal::FlashResult::ok;
 }
 
-//! Erases the journal, first row first (a cut part-way leaves an empty first row: idle).
+//! Erases the journal, first row first (a cut part-way leaves an empty first row: idle). Rows
+//! already blank are left alone: each erase stalls the CPU 6 ms, and an update's log fills one
+//! row of the eight.
 inline righal::FlashResult erase_boot_journal(righal::Flash& flash, const OtaLayout& layout, BootState& s) {
   for (uint32_t at = 0; at < layout.journal_bytes; at += layout.row_bytes) {
+    bool blank = true;
+    for (uint32_t k = 0; k < layout.row_bytes && blank; k += 4) {
+      uint8_t w[4];
+      const righal::FlashResult r = flash.read(layout.journal + at + k, w, 4);
+      if (r != righal::FlashResult::ok) return r;
+      blank = w[0] == 0xFF && w[1] == 0xFF && w[2] == 0xFF && w[3] == 0xFF;
+    }
+    if (blank) continue;
     const righal::FlashResult r = flash.erase(layout.journal + at);
     if (r != righal::FlashResult::ok) return r;
   }

@@ -29,11 +29,13 @@
 //   encoder_calibrate  encoder:u8 (0 link, 1 motor, 255 both)  ->  encoder_offsets link:f32 motor:f32
 //   telemetry_rate   period_ms:u16 (0 stops);  telemetry: up to 240 bytes of the main board's record
 //   ota_start        image_bytes:u32;  ota_chunk  offset:u32 data (0-236 bytes);  ota_query: nothing
-//   ota_finish       force:u8 (1: a downgrade allowed);  ota_confirm, ota_rollback: nothing
+//   ota_finish       flags:u8 (bit 0: a downgrade allowed; bit 1: the host confirms after the
+//                    self-test);  ota_confirm, ota_rollback, ota_reboot (then a restart): nothing
 //   ota_progress     status:u8 (rigfw::OtaStageStatus) next_offset:u32 check:u8 (rigfw::OtaCheck),
 //                    the answer to every ota request but the status (rigfw/ota_service.hpp)
 //   ota_status       nothing  ->  ota_slots phase:u8 (rigfw::BootPhase), then for the primary and
-//                    the secondary slot valid:u8 major:u16 minor:u16 patch:u16 (valid 0: no header)
+//                    the secondary slot valid:u8 major:u16 minor:u16 patch:u16 (valid 0: no header),
+//                    then self_test:u8 (rigfw::SelfTestState) failure:u8 (rigfw::SelfTestFailure)
 #include <stddef.h>
 #include <stdint.h>
 
@@ -42,7 +44,7 @@
 
 namespace rigfw {
 
-inline constexpr uint16_t schema_version = 4; //!< raised with every change to the tables (2: body_twist; 3: the ota messages; 4: the timed streams)
+inline constexpr uint16_t schema_version = 5; //!< raised with every change to the tables (2: body_twist; 3: the ota messages; 4: the timed streams; 5: ota_reboot, the self-test in ota_slots)
 
 //! What a message is for; each purpose owns a fixed range of ids.
 enum class MessageGroup : uint8_t { link = 0, legs = 1, parameters = 2, control = 3, identity = 4, telemetry = 5, ota = 6 };
@@ -100,7 +102,8 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(ota_confirm, 0xE5, ota, 0, 0)                       \
   X(ota_rollback, 0xE6, ota, 0, 0)                      \
   X(ota_status, 0xE7, ota, 0, 0)                        \
-  X(ota_slots, 0xE8, ota, 15, 15)
+  X(ota_slots, 0xE8, ota, 17, 17)                       \
+  X(ota_reboot, 0xE9, ota, 0, 0)
 
 // The fault table: name, code, and what the optional detail byte of a NACK then holds. Ranges:
 // 0x01-0x0F the frame's content, 0x10-0x1F sessions, 0x20-0x2F the board's state, 0x30-0x3F

@@ -8,13 +8,16 @@
 //                   board has are acknowledged; past the next offset refused (wrong_offset)
 //   ota_query       where the transfer is (after a cut link, the host goes on from there)
 //   ota_finish F    the image checked (size, board, SHA-256, signature when keys are configured,
-//                   no downgrade unless F) and marked to test at the next boot
+//                   no downgrade unless F bit 0) and marked to test at the next boot; F bit 1:
+//                   the host confirms it (the self-test's pass waits on trial for ota_confirm)
 //   ota_confirm     the image on trial confirmed;  ota_rollback: the previous image back at the
 //                   next boot
-//   ota_status      ota_slots: the update's phase (on trial, reverting, ...) and both slots'
-//                   versions, read from the flash (what ota-push status lists)
-// A repeat of start, finish, confirm or rollback is answered with where things are, not done
-// again; a repeated chunk is harmless (the board already has its bytes). Whether the board may
+//   ota_reboot      acknowledged, then the board restarts: its bootloader carries the update on
+//   ota_status      ota_slots: the update's phase (on trial, reverting, ...), both slots'
+//                   versions, read from the flash, and this boot's self-test (what ota-push
+//                   status lists)
+// A repeat of start, finish, confirm, rollback or reboot is answered with where things are, not
+// done again; a repeated chunk is harmless (the board already has its bytes). Whether the board may
 // update now (it stalls the CPU for every flash row) is the board's to decide before it calls.
 #include <stddef.h>
 #include <stdint.h>
@@ -29,19 +32,22 @@
 namespace rigfw {
 
 inline constexpr size_t ota_progress_bytes = 6;
-inline constexpr size_t ota_slots_bytes = 15;
+inline constexpr size_t ota_slots_bytes = 17;
+inline constexpr uint8_t ota_finish_force = 0x01;         //!< ota_finish: a downgrade allowed
+inline constexpr uint8_t ota_finish_host_confirms = 0x02; //!< ota_finish: the host confirms after the self-test
 
 //! True for the ids answer_ota() takes.
 constexpr bool is_ota_message(MessageId id) {
   return id == MessageId::ota_start || id == MessageId::ota_chunk || id == MessageId::ota_query || id == MessageId::ota_finish ||
-         id == MessageId::ota_confirm || id == MessageId::ota_rollback || id == MessageId::ota_status;
+         id == MessageId::ota_confirm || id == MessageId::ota_rollback || id == MessageId::ota_status || id == MessageId::ota_reboot;
 }
 
 //! True for the ota requests that only read (always answered, whatever the board's state).
 constexpr bool is_ota_reading(MessageId id) { return id == MessageId::ota_query || id == MessageId::ota_status; }
 
-//! ota_slots: the update's phase and both slots' versions, from the flash.
-inline size_t put_ota_slots(uint8_t* out, righal::Flash& flash, const OtaLayout& layout) {
+//! ota_slots: the update's phase and both slots' versions, from the flash, then `test`'s state
+//! and failure.
+inline size_t put_ota_slots(uint8_t* out, righal::Flash& flash, const OtaLayout& layout, const OtaSelfTest& test) {
   BootState s;
   out[0] = read_boot_state(flash, layout, s) == righal::FlashResult::ok ? static_cast<uint8_t>(s.phase) : 0xFFu;
   const uint32_t slots[2] = {layout.primary, layout.secondary};
@@ -53,6 +59,8 @@ inline size_t put_ota_slots(uint8_t* out, righal::Flash& flash, const OtaLayout&
     detail::put_u16(p + 3, p[0] != 0 ? v.minor : 0);
     detail::put_u16(p + 5, p[0] != 0 ? v.patch : 0);
   }
+  out[15] = static_cast<uint8_t>(test.state());
+  out[16] = static_cast<uint8_t>(test.failure());
   return ota_slots_bytes;
 }
 
@@ -66,7 +74,12 @@ inline size_t put_ota_progress(uint8_t* out, const OtaTransferReply& r) {
 //! The OTA request `id` for a board of type `board` with its transfer, flash and verifier.
 inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, MessageId id,
                              const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) {
-  if (id == MessageId::ota_status) return link_data(MessageId::ota_slots, static_cast<uint8_t>(put_ota_slots(reply, flash, ota.stager().layout())));
+  if (id == MessageId::ota_status)
+    return link_data(MessageId::ota_slots, static_cast<uint8_t>(put_ota_slots(reply, flash, ota.stager().layout(), ota.self_test())));
+  if (id == MessageId::ota_reboot) {
+    ota.request_reboot();
+    return LinkAnswer{};
+  }
   OtaTransferReply r = ota.query();
   if (!repeat || id == MessageId::ota_chunk) {
     switch (id) {
@@ -74,8 +87,13 @@ inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard bo
       case MessageId::ota_chunk:
         r = ota.chunk(flash, detail::get_u32(payload), payload + 4, static_cast<uint32_t>(len - 4));
         break;
-      case MessageId::ota_finish: r = ota.finish(flash, board, verifier, payload[0] != 0); break;
-      case MessageId::ota_confirm: r.status = ota.stager().confirm(flash); break;
+      case MessageId::ota_finish:
+        r = ota.finish(flash, board, verifier, (payload[0] & ota_finish_force) != 0, (payload[0] & ota_finish_host_confirms) != 0);
+        break;
+      case MessageId::ota_confirm:
+        r.status = ota.stager().confirm(flash);
+        if (r.status == OtaStageStatus::ok) ota.self_test().confirmed_by_host();
+        break;
       case MessageId::ota_rollback: r.status = ota.stager().request_rollback(flash, board, verifier, r.check); break;
       default: break;
     }

@@ -83,8 +83,10 @@ class OtaStager {
   [[nodiscard]] const OtaLayout& layout() const { return layout_; }
 
   //! Writes the last page, checks the image and marks it to test. `check` says why an image was
-  //! refused (status rejected); `force` accepts an image older than the confirmed one.
-  OtaStageStatus finish(righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, bool force, OtaCheck& check) {
+  //! refused (status rejected); `force` accepts an image older than the confirmed one;
+  //! `host_confirms` leaves it on trial after its self-test until the host confirms it.
+  OtaStageStatus finish(righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, bool force, OtaCheck& check,
+                        bool host_confirms = false) {
     check = OtaCheck::ok;
     if (!receiving_) return OtaStageStatus::not_started;
     if (next_offset_ != image_bytes_) {
@@ -107,7 +109,7 @@ class OtaStager {
       check = OtaCheck::downgrade;
     if (check == OtaCheck::flash_error) return OtaStageStatus::flash_error;
     if (check != OtaCheck::ok) return OtaStageStatus::rejected;
-    return mark_to_test(flash);
+    return mark_to_test(flash, host_confirms);
   }
 
   //! Confirms the image on trial (after the app's self-test passed); ok also when already confirmed.
@@ -132,17 +134,17 @@ class OtaStager {
     if (check == OtaCheck::flash_error) return OtaStageStatus::flash_error;
     if (check != OtaCheck::ok) return OtaStageStatus::rejected;
     if (erase_boot_journal(flash, layout_, s) != righal::FlashResult::ok) return OtaStageStatus::flash_error;
-    return mark_to_test(flash);
+    return mark_to_test(flash, false);
   }
 
  private:
   static constexpr uint32_t page_capacity = 64;
   [[nodiscard]] uint32_t page_bytes() const { return layout_.page_bytes < page_capacity ? layout_.page_bytes : page_capacity; }
 
-  OtaStageStatus mark_to_test(righal::Flash& flash) {
+  OtaStageStatus mark_to_test(righal::Flash& flash, bool host_confirms) {
     BootState s;
     if (read_boot_state(flash, layout_, s) != righal::FlashResult::ok ||
-        append_boot_entry(flash, layout_, s, BootEntry::test_requested) != righal::FlashResult::ok)
+        append_boot_entry(flash, layout_, s, BootEntry::test_requested, host_confirms ? 1 : 0) != righal::FlashResult::ok)
       return OtaStageStatus::flash_error;
     return OtaStageStatus::ok;
   }

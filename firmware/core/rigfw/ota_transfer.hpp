@@ -6,6 +6,7 @@
 // after a cut link the host asks (query) and goes on from the board's offset.
 #include <stdint.h>
 
+#include "rigfw/ota_self_test.hpp"
 #include "rigfw/ota_stager.hpp"
 
 namespace rigfw {
@@ -39,15 +40,22 @@ class OtaTransfer {
   //! Where the transfer is (after a cut link).
   [[nodiscard]] OtaTransferReply query() const { return reply(stager_.receiving() ? OtaStageStatus::ok : OtaStageStatus::not_started); }
 
-  //! The last chunk is in: check the image and mark it to test.
-  OtaTransferReply finish(righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, bool force) {
+  //! The last chunk is in: check the image and mark it to test (`host_confirms`: see OtaStager).
+  OtaTransferReply finish(righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, bool force, bool host_confirms = false) {
     OtaTransferReply r;
     r.next_offset = stager_.next_offset();
-    r.status = stager_.finish(flash, board, verifier, force, r.check);
+    r.status = stager_.finish(flash, board, verifier, force, r.check, host_confirms);
     return r;
   }
 
   OtaStager& stager() { return stager_; }
+  //! This boot's self-test: the board sets it at its start and steps it after each period;
+  //! ota_status reports it, ota_confirm ends it.
+  OtaSelfTest& self_test() { return self_test_; }
+  [[nodiscard]] const OtaSelfTest& self_test() const { return self_test_; }
+  //! ota_reboot was answered: the board restarts (its bootloader runs) once the answer is out.
+  [[nodiscard]] bool reboot_requested() const { return reboot_requested_; }
+  void request_reboot() { reboot_requested_ = true; }
 
  private:
   [[nodiscard]] OtaTransferReply reply(OtaStageStatus s) const {
@@ -58,6 +66,8 @@ class OtaTransfer {
   }
 
   OtaStager stager_;
+  OtaSelfTest self_test_;
+  bool reboot_requested_ = false;
 };
 
 } // namespace rigfw

@@ -109,8 +109,9 @@ TEST_CASE("ota over the bus: refused while the joint runs; stopped, staged throu
   CHECK(push(s.h, s.joint, image, std::nullopt, false) == image.size());
   const std::uint32_t took_us = s.r.now_us - at;
   check_boots_new(s.r);
-  // a chunk a cycle, as the routed slot fits once in each cycle's idle time
-  CHECK(took_us < (image.size() / chunk_bytes + 5) * s.r.config.bus.cycle_us);
+  // a chunk at most every two cycles: the routed slot fits once in each cycle's idle time, and
+  // the chunk's page writes (2.5 ms each, a row erase 6 ms) hold its answer past the next slot
+  CHECK(took_us < (2 * (image.size() / chunk_bytes) + 5) * s.r.config.bus.cycle_us);
   MESSAGE("ota over the bus: " << image.size() << " bytes in " << took_us / 1000.0 << " ms of emulated time ("
                                << image.size() / (took_us * 1e-6) / 1000 << " kB/s through a 1 Mbit/s leg bus)");
 }

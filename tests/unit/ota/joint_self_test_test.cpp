@@ -28,7 +28,7 @@ struct Slots {
 };
 Slots status_of(ota_test::Board& b) {
   uint8_t out[rigfw::ota_slots_bytes];
-  REQUIRE(rigfw::put_ota_slots(out, b.flash, b.layout) == rigfw::ota_slots_bytes);
+  REQUIRE(rigfw::put_ota_slots(out, b.flash, b.layout, rigfw::OtaSelfTest{}) == rigfw::ota_slots_bytes);
   const auto version = [&](int k) {
     const uint8_t* p = out + 1 + 7 * k;
     return rigfw::OtaVersion{rigfw::detail::get_u16(p + 1), rigfw::detail::get_u16(p + 3), rigfw::detail::get_u16(p + 5)};
