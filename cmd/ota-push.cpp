@@ -1,23 +1,63 @@
-// ota-push: over-the-air firmware images of the joint boards (man ota-push).
+// ota-push: over-the-air firmware updates of the wheel-legged robot's leg boards (man ota-push).
 #include <iostream>
 
+#include "rig/cli/validators.hpp"
 #include "rig/cli/program.hpp"
 #include "rig/io/streams.hpp"
 #include "rig/ota/commands.hpp"
 
 int main(int argc, char** argv) {
   return rig::cli::run_program("ota-push", [&] {
-    CLI::App app{"ota-push: over-the-air firmware images for the boards"};
+    CLI::App app{"ota-push: over-the-air firmware updates of the leg boards, and their images"};
     app.footer(R"(examples:
+  ota-push -p robot --image joint-1.4.0.rigimg 'leg*.joint*'    update every spring joint, the four legs at once
+  ota-push -p robot --image joint-1.4.0.rigimg leg2.joint1 --no-confirm   left on trial for ota-push confirm
+  ota-push -p robot --resume                                     take up a run that was cut short (its journal)
+  ota-push -p robot status 'leg*.joint*'                          each board's boot phase, slots and self-test
+  ota-push -p robot confirm leg2.joint1                           keep the image on trial
+  ota-push -p robot rollback leg2.joint1                          back to the image the board kept
   ota-push keygen -o rig.key                                     an Ed25519 key pair (rig.key, rig.key.pub)
   ota-push pack joint.bin --board joint --version 1.4.0 --sign rig.key -o joint-1.4.0.rigimg
   ota-push inspect joint-1.4.0.rigimg --key rig.key.pub          the header, the SHA-256 and signature checked
-exit status: 0 ok, 2 usage, 65 bad image, 66 missing file, 74 I/O error)");
-    app.require_subcommand(1, 1);
+The boards take an update only when stopped: bus-send -p robot estop first.
+exit status: 0 ok (every board updated), 1 a board failed (the summary says which and why), 2 usage,
+65 bad image, 66 missing image or journal, 74 I/O error)");
+    app.fallthrough();
+    app.require_subcommand(0, 1);
+
+    // the update (no subcommand), and the link every board command shares
+    rig::ota::UpdateJobOptions update;
+    rig::ota::RobotLink& link = update.link;
+    app.add_option("targets", link.targets, "the boards: leg<l>.joint<j> or a pattern ('leg*.joint*'; joint0 is the hip/wheel board)")
+        ->type_name("BOARD...");
+    app.add_option("-p,--port", link.port, "the main board's port: a path, tcp:HOST:PORT, VID:PID[:SERIAL] or auto")->capture_default_str();
+    app.add_option("--baud", link.serial.baud, "a tty's baud rate (8N1)")->check(rig::cli::integer_between(50, 4000000))->capture_default_str();
+    app.add_option("--timeout", link.timeout_s, "seconds an attempt waits for its answer")
+        ->check(rig::cli::number_between(0.001, 60))->capture_default_str();
+    app.add_option("--attempts", link.attempts, "attempts per request")->check(rig::cli::integer_between(1, 100))->capture_default_str();
+    app.add_option("--wait-port", link.wait_port_s, "wait up to S seconds for the port to appear")
+        ->check(rig::cli::number_between(0, 3600))->capture_default_str();
+    app.add_flag("--json", link.json, "the report as JSON (rig.ota-push/1, rig.ota-status/1, rig.ota-confirm/1)");
+    app.add_option("--image", update.image, "the image to install (ota-push pack)")->type_name("IMAGE");
+    app.add_option("--key", update.key, "require the image's signature by this public key")->type_name("KEY.pub");
+    app.add_option("--via", update.via, "the transport: bus (chunks through the main board)")->capture_default_str();
+    app.add_flag("--no-confirm", update.no_confirm, "leave the new image on trial after its self-test, for ota-push confirm");
+    app.add_flag("--force", update.force, "allow a downgrade, or the running version again");
+    app.add_flag("--resume", update.resume, "take up the journal's unfinished update");
+    app.add_option("--journal", update.journal, "the run's journal (removed once every board is updated)")->type_name("FILE")->capture_default_str();
+    app.add_option("--boot-wait", update.boot_wait_s, "seconds a board may take to come back after its reboot (the swap)")
+        ->check(rig::cli::number_between(0.1, 3600))->capture_default_str();
+
+    auto* status = app.add_subcommand("status", "each board's boot phase, running and secondary versions, and self-test");
+    status->add_option("targets", link.targets, "the boards")->required()->type_name("BOARD...");
+    auto* confirm = app.add_subcommand("confirm", "confirm the image each board has on trial");
+    confirm->add_option("targets", link.targets, "the boards")->required()->type_name("BOARD...");
+    auto* rollback = app.add_subcommand("rollback", "put back the image each board kept (on trial at a reboot, then its self-test)");
+    rollback->add_option("targets", link.targets, "the boards")->required()->type_name("BOARD...");
+
     rig::ota::PackOptions pack;
     rig::ota::InspectOptions inspect;
     rig::ota::KeygenOptions keygen;
-
     auto* p = app.add_subcommand("pack", "put a firmware binary behind an image header");
     p->add_option("firmware", pack.firmware, "the board's raw binary, linked for its image slot")->required()->type_name("FIRMWARE.bin");
     p->add_option("--board", pack.board, "joint (default), hip or mainboard")->type_name("BOARD");
@@ -37,6 +77,12 @@ exit status: 0 ok, 2 usage, 65 bad image, 66 missing file, 74 I/O error)");
     const rig::io::Streams streams{std::cin, std::cout, std::cerr, rig::io::Provenance::of("ota-push", argc, argv)};
     if (p->parsed()) return rig::ota::ota_push_pack(pack, streams);
     if (i->parsed()) return rig::ota::ota_push_inspect(inspect, streams);
-    return rig::ota::ota_push_keygen(keygen, streams);
+    if (k->parsed()) return rig::ota::ota_push_keygen(keygen, streams);
+    if (status->parsed()) return rig::ota::ota_push_status(link, streams);
+    if (confirm->parsed()) return rig::ota::ota_push_confirm(link, streams);
+    const bool progress = rig::cli::stderr_is_terminal() && !link.json;
+    if (rollback->parsed()) return rig::ota::ota_push_rollback({link, update.boot_wait_s, progress}, streams);
+    update.progress = progress;
+    return rig::ota::ota_push_update(update, streams);
   });
 }

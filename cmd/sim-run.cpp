@@ -127,6 +127,9 @@ CLI::App* add_wheel_leg(CLI::App& app, rig::sim::WheelLegRunOptions& o, WheelLeg
   wl->add_option("--max-time", serve.max_time_s, "with --serve: end at S seconds of emulated time (0: never)")
       ->check(rig::cli::number_between(0, 1e9))->type_name("S")->capture_default_str();
   wl->add_option("--link-faults", serve.link_faults, "with --serve: seeded faults on the host link: drop=P,flip=P,delay=S[,seed=N][,way=both|in|out]")->type_name("FAULTS");
+  wl->add_option("--self-test-fails", serve.self_test_fails,
+                 "with --serve: the leg boards' image versions whose self-test fails (their sensors silent on trial), X.Y.Z[,X.Y.Z...]")
+      ->type_name("VERSIONS");
   return wl;
 }
 
@@ -218,7 +221,7 @@ int main(int argc, char** argv) {
     if (summarize->parsed()) return rig::sim::sim_run_summarize(summarize_options, streams);
     if (wheel_leg_app->parsed()) {
       const bool served = !wheel_leg_serve.port.empty();
-      for (const char* flag : {"--pace", "--idle-exit", "--max-time", "--link-faults"})
+      for (const char* flag : {"--pace", "--idle-exit", "--max-time", "--link-faults", "--self-test-fails"})
         if (!served && wheel_leg_app->count(flag) > 0) rig::fail_usage(fmt::format("{}: only with --serve", flag));
       if (served) {
         for (const char* flag : {"--path", "--from", "--to", "--through", "--scenario", "twists"})

@@ -91,12 +91,14 @@ class App {
  public:
   explicit App(const Config<S>& config) : config_(config) {}
 
-  //! The main board's reference and mode. The first run or hold starts the board.
+  //! The main board's reference and mode. The first run starts the board; hold keeps a started
+  //! one powered but never starts one (a board that restarts while the robot is stopped, after an
+  //! update, stays IDLE with its motors off).
   void set_reference(const rigfw::HipReference<S>& ref) {
     tel_.mode = ref.mode;
     tel_.hip_ref_rad = ref.hip_rad;
     tel_.wheel_ref_rad_s = ref.wheel_rad_s;
-    if (ref.mode != rigfw::LegMode::low_power) start_wanted_ = true;
+    if (ref.mode == rigfw::LegMode::run) start_wanted_ = true;
     reference_arrived_ = true;
     arrival_stamped_ = false;
   }

@@ -84,7 +84,9 @@ class JointLink final : public rigfw::LinkHandler {
     rigfw::JointReference<S> r;
     const rigfw::Identity me = identity();
     if (!rigfw::decode(payload, len, r) || r.to.leg != me.leg || r.to.joint != me.joint) return rigfw::link_refusal(rigfw::Fault::bad_payload, 0);
-    if (!repeat && r.mode != rigfw::LegMode::low_power && app_.state() == rigfw::BoardState::idle) app_.command(io_, rigfw::BoardEvent::start);
+    // run starts an idle board; hold never does (a board restarted while the robot is stopped
+    // stays IDLE, its motor off)
+    if (!repeat && r.mode == rigfw::LegMode::run && app_.state() == rigfw::BoardState::idle) app_.command(io_, rigfw::BoardEvent::start);
     // run: the new target; hold and low power: none, but the main board is there (the watchdog)
     if (!repeat && r.mode == rigfw::LegMode::run) app_.set_reference(r.theta_rad, r.omega_rad_s, io_.clock.now_us());
     else if (!repeat) app_.note_reference(io_.clock.now_us());

@@ -36,7 +36,8 @@ class Sha256 {
       }
     }
     for (; n >= 64; data += 64, n -= 64) compress(data);
-    while (n-- > 0) block_[used_++] = *data++;
+    // (used_ is 0 here; its bound spelled out for the compiler's loop analysis)
+    for (; n > 0 && used_ < 64; --n) block_[used_++] = *data++;
   }
 
   //! Pads the message (section 5.1.1: a 1 bit, zeros, the length in bits as 64 bits big-endian)

@@ -43,19 +43,7 @@ std::string refusal_hint(const BoardLine& line) {
   return "";
 }
 
-// opens the port, waiting up to `wait_s` for it to appear (or, for TCP, to listen)
-std::unique_ptr<Transport> open_waiting(const BusSendOptions& o) {
-  const auto give_up = Clock::now() + seconds(o.wait_port_s);
-  for (;;) {
-    try {
-      return open_port(o.port, o.serial, millis(o.timeout_s));
-    } catch (const Error& e) {
-      const bool absent = e.code() == Exit::no_input || (o.port.rfind("tcp:", 0) == 0 && e.code() == Exit::io);
-      if (!absent || Clock::now() >= give_up) throw;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
+std::unique_ptr<Transport> open_waiting(const BusSendOptions& o) { return open_port_waiting(o.port, o.serial, millis(o.timeout_s), o.wait_port_s); }
 
 // one command: sent until the board answers, then its lines until it falls quiet
 void one_shot(AirsatText& link, const BusSendOptions& o, std::vector<Heard>& heard) {

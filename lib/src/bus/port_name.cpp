@@ -3,6 +3,8 @@
 #include "rig/bus/port_name.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -110,6 +112,20 @@ std::unique_ptr<Transport> open_port(const std::string& name, const SerialSettin
   if (name == "auto") return open_serial(find_only_usb_serial(roots), settings);
   if (is_usb_spec(name)) return open_serial(find_usb_serial(name, roots), settings);
   return open_serial(name, settings);
+}
+
+std::unique_ptr<Transport> open_port_waiting(const std::string& name, const SerialSettings& settings, Millis timeout, double wait_s) {
+  using Clock = std::chrono::steady_clock;
+  const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wait_s));
+  for (;;) {
+    try {
+      return open_port(name, settings, timeout);
+    } catch (const Error& e) {
+      const bool absent = e.code() == Exit::no_input || (name.rfind("tcp:", 0) == 0 && e.code() == Exit::io);
+      if (!absent || Clock::now() >= give_up) throw;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 } // namespace rig::bus

@@ -5,6 +5,7 @@ target_sources(rig PRIVATE
   src/bus/airsat_text.cpp
   src/bus/bus_send.cpp
   src/bus/link_client.cpp
+  src/bus/link_group.cpp
   src/bus/board_clients.cpp
   src/bus/board_commands.cpp
   src/bus/board_stream.cpp

@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "rigfw/frame.hpp"
+#include "rigfw/ota_service.hpp"
 #include "rigfw/ota_slot_check.hpp"
 
 namespace rig::ota {
@@ -29,10 +31,15 @@ bool read_progress(std::span<const std::uint8_t> payload, BusProgress& p) {
   return true;
 }
 
-BusPush::BusPush(std::span<const std::uint8_t> image, std::uint32_t chunk_bytes, bool force, int attempts)
-    : image_(image.begin(), image.end()), chunk_bytes_(chunk_bytes), force_(force), attempts_(attempts) {
+BusPush::BusPush(std::span<const std::uint8_t> image, std::uint32_t chunk_bytes, Options options)
+    : image_(image.begin(), image.end()), chunk_bytes_(chunk_bytes), options_(options) {
   if (chunk_bytes_ == 0 || chunk_bytes_ > rigfw::max_payload_bytes - 4) throw std::invalid_argument("BusPush: a chunk holds 1 to 236 bytes");
-  if (attempts_ < 1) throw std::invalid_argument("BusPush: attempts must be at least 1");
+  if (options_.attempts < 1) throw std::invalid_argument("BusPush: attempts must be at least 1");
+  if (options_.resume) {
+    phase_ = Phase::query;
+    resume_ = Phase::chunks;
+    resuming_ = true;
+  }
 }
 
 BusPush::Request BusPush::next() {
@@ -46,7 +53,12 @@ BusPush::Request BusPush::next() {
       return {rigfw::MessageId::ota_chunk, std::move(p)};
     }
     case Phase::query: return {rigfw::MessageId::ota_query, {}};
-    case Phase::finish: return {rigfw::MessageId::ota_finish, {static_cast<std::uint8_t>(force_ ? 1 : 0)}};
+    case Phase::finish: {
+      std::uint8_t flags = 0;
+      if (options_.force) flags |= rigfw::ota_finish_force;
+      if (options_.host_confirms) flags |= rigfw::ota_finish_host_confirms;
+      return {rigfw::MessageId::ota_finish, {flags}};
+    }
     case Phase::done:
     case Phase::failed: break;
   }
@@ -55,6 +67,11 @@ BusPush::Request BusPush::next() {
 
 void BusPush::answered(const BusProgress& p) {
   unanswered_ = 0;
+  // a resumed push's first question: no transfer under way on the board, so from the start
+  if (std::exchange(resuming_, false) && p.status == rigfw::OtaStageStatus::not_started) {
+    phase_ = Phase::start;
+    return;
+  }
   const Phase was = phase_ == Phase::query ? resume_ : phase_;
   // a finish whose answer was lost: the board stopped receiving at the image's end, which only a
   // finish does (whether it marked the image to test, the next boot's check and a status tell)
@@ -86,7 +103,7 @@ void BusPush::answered(const BusProgress& p) {
 void BusPush::refused(rigfw::Fault fault) { fail(fmt::format("the board refused the update: {}", rigfw::fault_name(fault))); }
 
 void BusPush::lost() {
-  if (++unanswered_ >= attempts_) return fail(fmt::format("no answer to {} requests in a row", unanswered_));
+  if (++unanswered_ >= options_.attempts) return fail(fmt::format("no answer to {} requests in a row", unanswered_));
   // a lost start is sent again (a repeat is answered with where things are); anything else: ask
   if (phase_ == Phase::start) return;
   if (phase_ != Phase::query) resume_ = phase_;

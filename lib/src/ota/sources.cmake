@@ -6,6 +6,13 @@ target_sources(rig PRIVATE
   src/ota/signing.cpp
   src/ota/image_file.cpp
   src/ota/commands.cpp
-  src/ota/bus_push.cpp)
+  src/ota/bus_push.cpp
+  src/ota/board_slots.cpp
+  src/ota/board_update.cpp
+  src/ota/update_job.cpp
+  src/ota/update_journal.cpp
+  src/ota/slot_commands.cpp
+  src/ota/progress_view.cpp
+  src/ota/board_jobs.cpp)
 # (PRIVATE: no header of lib names it; the unit tests that verify on the host link it themselves)
 target_link_libraries(rig PRIVATE PkgConfig::SODIUM)

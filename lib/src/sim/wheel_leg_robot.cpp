@@ -4,6 +4,7 @@
 // then the drivers' voltages into the plant over the step, as sim-run wheel-leg does in-process.
 #include "rig/sim/wheel_leg_robot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -12,6 +13,7 @@
 #include "mainboard/main_board.hpp"
 #include "rig/io/error.hpp"
 #include "rig/kin/posture.hpp"
+#include "rig/ota/image_file.hpp"
 #include "rig/sim/wheel_leg_plant.hpp"
 #include "righost/emulated_leg_boards.hpp"
 #include "righost/half_duplex_bus.hpp"
@@ -183,9 +185,26 @@ std::string WheelLegRobot::to_host() {
   return out;
 }
 
+void WheelLegRobot::fail_self_test_of(const std::vector<std::string>& versions) {
+  std::vector<rigfw::OtaVersion> failing;
+  for (const std::string& v : versions) failing.push_back(ota::parse_version(v, "--self-test-fails"));
+  const auto fails = [failing](const rigfw::OtaVersion& v) { return std::find(failing.begin(), failing.end(), v) != failing.end(); };
+  for (auto& b : impl_->leg) {
+    b->hip.self_test_fails = fails;
+    for (auto& j : b->joint) j.self_test_fails = fails;
+  }
+}
+
 bool WheelLegRobot::waits_for_host() const {
   const Impl& r = *impl_;
   if (!r.host_line.incoming.empty()) return false;
+  // a leg board busy on its own changes what the host will be told
+  const auto clock = static_cast<std::uint32_t>(r.now_us);
+  const auto busy = [clock](const righost::EmulatedLegBoardCore& b) {
+    return b.stalled(clock) || b.ota->self_test().state() == rigfw::SelfTestState::running;
+  };
+  for (const auto& b : r.leg)
+    if (busy(b->hip) || busy(b->joint[0]) || busy(b->joint[1])) return false;
   if (r.main->stream().starved(r.main->next_tick_us())) return true;
   return r.main->app().telemetry().drive == mainboard::Drive::stop && r.now_us - r.last_host_us >= quiet_wait_us;
 }

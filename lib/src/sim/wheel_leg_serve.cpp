@@ -28,6 +28,15 @@ struct ServedRun {
 
 ServedRun serve(const WheelLegModel& m, const WheelLegRunOptions& job, const ServeOptions& o, const io::Streams& streams, std::ostream& out) {
   WheelLegRobot robot(m, 0, 0, job.start_heading_rad.value_or(0.0));
+  if (!o.self_test_fails.empty()) {
+    std::vector<std::string> versions;
+    for (std::size_t at = 0; at <= o.self_test_fails.size();) {
+      const std::size_t comma = std::min(o.self_test_fails.find(',', at), o.self_test_fails.size());
+      versions.push_back(o.self_test_fails.substr(at, comma - at));
+      at = comma + 1;
+    }
+    robot.fail_self_test_of(versions);
+  }
   ServeSession session(o, streams.err, '\0');
   io::CsvWriter log(out, io::CsvWriter::Options{job.precision, 32u << 20, false});
   log.comment(streams.provenance.comment());

@@ -14,6 +14,7 @@
 
 #include "firmware/board_requests.hpp"
 #include "firmware/robot_boards.hpp"
+#include "rig/ota/board_update.hpp"
 #include "rig/ota/bus_push.hpp"
 #include "rig/ota/image_file.hpp"
 #include "rigfw/boot_loader.hpp"
@@ -242,4 +243,61 @@ TEST_CASE("ota over the bus: twelve boards, the legs at once, in at most 1.3 tim
   CHECK(t12 <= 1.3 * t3);
   MESSAGE("ota over the bus: one leg's 3 boards in " << t3 / 1000.0 << " ms, all 12 in " << t12 / 1000.0 << " ms (" << double(t12) / t3
                                                       << " times) of emulated time");
+}
+
+namespace {
+
+using UpdateClock = rig::ota::BoardUpdate::Clock;
+UpdateClock::time_point at_us(std::uint32_t us) { return UpdateClock::time_point(std::chrono::microseconds(us)); }
+
+// a board's whole update (rig/ota/board_update.hpp) driven in emulated time, a request at a time;
+// a board found restarted is greeted anew. Returns the emulated time it took.
+std::uint32_t update_board(Host& h, std::size_t end, rig::ota::BoardUpdate& u) {
+  const std::uint32_t start = h.r.now_us;
+  while (!u.ended()) {
+    REQUIRE_MESSAGE(h.r.now_us - start < 120'000'000u, rig::ota::BoardUpdate::stage_name(u.stage()) << " at " << u.offset() << " sent " << u.bytes_sent() << " " << h.r.leg[1]->joint2.ota->stager().next_offset() << " " << h.r.leg[1]->joint2.ota->stager().receiving() << " states " << int(h.r.leg[1]->joint1.app->state()) << int(h.r.leg[1]->joint2.app->state()) << int(h.r.leg[1]->hip.app->state()));
+    const auto q = u.next(at_us(h.r.now_us));
+    if (!q) {
+      h.r.run_for(10'000);
+      continue;
+    }
+    if (!h.ends[end].greeted() && h.greet(end) != LinkResult::greeted) {
+      u.lost(at_us(h.r.now_us));
+      continue;
+    }
+    auto got = h.ask(end, q->id, q->payload);
+    if (got.first == LinkResult::not_executed && h.greet(end) == LinkResult::greeted) got = h.ask(end, q->id, q->payload);
+    if (got.first == LinkResult::done) {
+      u.answered({q->id == MessageId::ota_reboot ? MessageId::ack : h.payload.size() == rigfw::ota_slots_bytes ? MessageId::ota_slots : MessageId::ota_progress,
+                  h.payload},
+                 at_us(h.r.now_us));
+    } else if (got.first == LinkResult::refused) {
+      u.refused(h.last_fault, 0);
+    } else {
+      h.ends[end].give_up();
+      u.lost(at_us(h.r.now_us));
+    }
+  }
+  return h.r.now_us - start;
+}
+
+} // namespace
+
+TEST_CASE("ota over the bus: a board's whole update, reboot, swap and self-test, then its sibling's on the same bus") {
+  Stopped s;
+  const std::vector<std::uint8_t> image = new_image();
+  rigfw::OtaHeader header;
+  REQUIRE(rigfw::decode_ota_header(image.data(), header) == rigfw::OtaHeaderStatus::ok);
+  rig::ota::BoardUpdate first(image, header, {});
+  const std::uint32_t took = update_board(s.h, s.joint, first);
+  CHECK_MESSAGE(first.result() == rig::ota::BoardUpdate::Result::updated, first.message());
+  CHECK(s.r.leg[1]->joint1.firmware == rigfw::OtaVersion{1, 1, 0});
+  const std::size_t sibling = s.h.add(rigfw::leg_board_address(1, 2));
+  REQUIRE(s.h.greet(sibling) == LinkResult::greeted);
+  rig::ota::BoardUpdate second(image, header, {});
+  update_board(s.h, sibling, second);
+  CHECK_MESSAGE(second.result() == rig::ota::BoardUpdate::Result::updated, second.message());
+  CHECK(s.r.leg[1]->joint2.firmware == rigfw::OtaVersion{1, 1, 0});
+  CHECK(first.bytes_sent() == image.size());
+  MESSAGE("a whole update: " << took / 1000.0 << " ms of emulated time, " << first.bytes_sent() << " bytes sent");
 }

@@ -41,4 +41,8 @@ bool is_usb_spec(const std::string& name);
 std::unique_ptr<Transport> open_port(const std::string& name, const SerialSettings& settings, Millis timeout,
                                      const DeviceRoots& roots = {});
 
+//! The same, waiting up to `wait_s` for the port to appear (a board that is booting, an emulator
+//! starting) or, for TCP, to listen.
+std::unique_ptr<Transport> open_port_waiting(const std::string& name, const SerialSettings& settings, Millis timeout, double wait_s);
+
 } // namespace rig::bus

@@ -32,9 +32,18 @@ class BusPush {
     std::vector<std::uint8_t> payload;
   };
 
-  //! The push of `image` (a packed .rigimg) in chunks of at most `chunk_bytes` (<= 236), `force`
-  //! allowing a downgrade, giving up after `attempts` unanswered requests in a row.
-  BusPush(std::span<const std::uint8_t> image, std::uint32_t chunk_bytes, bool force, int attempts = 5);
+  //! How the push begins and ends beyond its image.
+  struct Options {
+    bool force = false;         //!< finish allows a downgrade
+    bool host_confirms = false; //!< finish leaves the image on trial after its self-test for the host's confirm
+    bool resume = false;        //!< ask first: a transfer under way goes on from the board's offset
+    int attempts = 5;           //!< unanswered requests in a row before it gives up
+  };
+  //! The push of `image` (a packed .rigimg) in chunks of at most `chunk_bytes` (<= 236).
+  BusPush(std::span<const std::uint8_t> image, std::uint32_t chunk_bytes, Options options);
+  //! The same, `force` allowing a downgrade, giving up after `attempts` unanswered requests in a row.
+  BusPush(std::span<const std::uint8_t> image, std::uint32_t chunk_bytes, bool force, int attempts = 5)
+      : BusPush(image, chunk_bytes, Options{force, false, false, attempts}) {}
 
   //! The request to send now, once for each request sent (a chunk's bytes count as sent); then
   //! answered(), refused() or lost().
@@ -61,8 +70,8 @@ class BusPush {
 
   std::vector<std::uint8_t> image_;
   std::uint32_t chunk_bytes_;
-  bool force_;
-  int attempts_;
+  Options options_;
+  bool resuming_ = false; // the first query of a resumed push: not_started means start afresh
   Phase phase_ = Phase::start;
   Phase resume_ = Phase::start; // what a query resumes
   std::uint32_t offset_ = 0;    // the board's next offset, as it last said

@@ -1,7 +1,10 @@
 #pragma once
-// The jobs of ota-push's image subcommands (man ota-push): pack, inspect and keygen.
+// The jobs of ota-push (man ota-push): the image subcommands pack, inspect and keygen; the update
+// of boards over their bus (rig/ota/update_job.cpp), and status, confirm and rollback.
 #include <string>
+#include <vector>
 
+#include "rig/bus/transport.hpp"
 #include "rig/io/streams.hpp"
 
 namespace rig::ota {
@@ -29,5 +32,47 @@ struct KeygenOptions {
 };
 //! Writes a fresh Ed25519 key pair; 0, or throws rig::Error.
 int ota_push_keygen(const KeygenOptions& options, const io::Streams& streams);
+
+//! The port to the robot's main board and the link's patience, for every board command.
+struct RobotLink {
+  std::string port = "auto";  //!< -p: a path, tcp:HOST:PORT, VID:PID[:SERIAL] or auto
+  bus::SerialSettings serial; //!< --baud
+  double timeout_s = 0.2;     //!< an attempt's wait for its answer (a leg board's is routed, and a flash write stalls it)
+  int attempts = 5;           //!< per request
+  double wait_port_s = 0;     //!< wait this long for the port to appear
+  std::vector<std::string> targets; //!< board names or patterns
+  bool json = false;
+};
+
+struct UpdateJobOptions {
+  RobotLink link;
+  std::string image;
+  std::string key;             //!< require a signature by this public key (checked before anything is sent)
+  std::string via = "bus";
+  bool no_confirm = false;
+  bool force = false;
+  bool resume = false;
+  std::string journal = "ota-push.journal";
+  double boot_wait_s = 60;     //!< for a board to come back after its reboot
+  bool progress = false;       //!< bars on stderr (a terminal)
+};
+//! Updates the targets; 0 when all are updated (or already were), 1 when one failed; throws
+//! rig::Error for usage (2), a bad image (65), a missing one (66), I/O (74), before any board is asked.
+int ota_push_update(const UpdateJobOptions& options, const io::Streams& streams);
+
+struct RollbackOptions {
+  RobotLink link;
+  double boot_wait_s = 60;
+  bool progress = false;
+};
+//! Rolls each target back to the image its secondary slot kept (on trial at a reboot, confirmed
+//! by its self-test); 0, or 1 when one failed.
+int ota_push_rollback(const RollbackOptions& options, const io::Streams& streams);
+
+//! Lists each target's boot phase, both slots' versions and its self-test; 0, or 1 when a board
+//! did not answer.
+int ota_push_status(const RobotLink& options, const io::Streams& streams);
+//! Confirms the image each target has on trial; 0, or 1 when one was not on trial or did not answer.
+int ota_push_confirm(const RobotLink& options, const io::Streams& streams);
 
 } // namespace rig::ota

@@ -12,6 +12,7 @@ struct ServeOptions {
   double idle_exit_s = 0; //!< end after this many wall-clock seconds without a byte from the host; 0: never
   double max_time_s = 0;  //!< end at this emulated time; 0: never (wheel-leg; Airsat's job has its own)
   std::string link_faults; //!< --link-faults drop=P,flip=P,delay=S[,seed=N]; empty: none
+  std::string self_test_fails; //!< --self-test-fails X.Y.Z[,X.Y.Z...]: the leg boards' versions whose self-test fails (wheel-leg)
 };
 
 //! Parses --pace: "real" (1), "none" (0) or a positive factor; a usage error otherwise.

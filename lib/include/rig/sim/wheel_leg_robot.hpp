@@ -34,6 +34,10 @@ class WheelLegRobot {
   WheelLegRobot(const WheelLegRobot&) = delete;
   WheelLegRobot& operator=(const WheelLegRobot&) = delete;
 
+  //! The emulator's flag (sim-run --self-test-fails): a leg board booting one of `versions` on
+  //! trial finds its sensors silent, so its self-test fails and its next boot reverts it.
+  void fail_self_test_of(const std::vector<std::string>& versions);
+
   //! One physics step: the boards and buses over it, then the plant.
   void step();
   //! Emulated time since power-up.
@@ -46,7 +50,8 @@ class WheelLegRobot {
   std::string to_host();
   //! Nothing can change the robot before the host's next bytes: the main board's twist stream
   //! wants a row the host has not sent, or the robot has stood stopped with the host silent for
-  //! half a second. An unpaced emulation waits for the host then (emulated time stands still).
+  //! half a second, and no leg board is busy on its own (its flash stalling it, a reboot's swap,
+  //! a self-test). An unpaced emulation waits for the host then (emulated time stands still).
   [[nodiscard]] bool waits_for_host() const;
 
   //! The log's columns (t first) and a row of them now.
