@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   ota-push -p robot status 'leg*.joint*'                          each board's boot phase, slots and self-test
   ota-push -p robot confirm leg2.joint1                           keep the image on trial
   ota-push -p robot rollback leg2.joint1                          back to the image the board kept
+  ota-push -p robot reboot leg2.joint1                            restart it: an image left on trial is reverted
   ota-push keygen -o rig.key                                     an Ed25519 key pair (rig.key, rig.key.pub)
   ota-push pack joint.bin --board joint --version 1.4.0 --sign rig.key -o joint-1.4.0.rigimg
   ota-push inspect joint-1.4.0.rigimg --key rig.key.pub          the header, the SHA-256 and signature checked
@@ -52,6 +53,8 @@ exit status: 0 ok (every board updated), 1 a board failed (the summary says whic
     status->add_option("targets", link.targets, "the boards")->required()->type_name("BOARD...");
     auto* confirm = app.add_subcommand("confirm", "confirm the image each board has on trial");
     confirm->add_option("targets", link.targets, "the boards")->required()->type_name("BOARD...");
+    auto* reboot = app.add_subcommand("reboot", "restart each board (its bootloader swaps in a staged image, or reverts one not confirmed), then its status");
+    reboot->add_option("targets", link.targets, "the boards")->required()->type_name("BOARD...");
     auto* rollback = app.add_subcommand("rollback", "put back the image each board kept (on trial at a reboot, then its self-test)");
     rollback->add_option("targets", link.targets, "the boards")->required()->type_name("BOARD...");
 
@@ -80,6 +83,7 @@ exit status: 0 ok (every board updated), 1 a board failed (the summary says whic
     if (k->parsed()) return rig::ota::ota_push_keygen(keygen, streams);
     if (status->parsed()) return rig::ota::ota_push_status(link, streams);
     if (confirm->parsed()) return rig::ota::ota_push_confirm(link, streams);
+    if (reboot->parsed()) return rig::ota::ota_push_reboot(link, update.boot_wait_s, streams);
     const bool progress = rig::cli::stderr_is_terminal() && !link.json;
     if (rollback->parsed()) return rig::ota::ota_push_rollback({link, update.boot_wait_s, progress}, streams);
     update.progress = progress;

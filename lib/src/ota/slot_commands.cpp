@@ -1,5 +1,6 @@
-// ota-push status and confirm (rig/ota/commands.hpp): one request to every target at once, the
+// ota-push status, reboot and confirm (rig/ota/commands.hpp): one request to every target at once, the
 // answers listed when all have come.
+#include <chrono>
 #include <ostream>
 
 #include <fmt/format.h>
@@ -36,10 +37,10 @@ std::string why_not(const bus::LinkOutcome& o) {
 
 } // namespace
 
-int ota_push_status(const RobotLink& o, const io::Streams& streams) {
-  if (o.targets.empty()) fail_usage("name the boards: 'leg*.joint*', leg1.joint2, ...");
-  const auto targets = leg_board_targets(o.targets);
-  const auto got = ask_all(o, targets, rigfw::MessageId::ota_status);
+namespace {
+
+// ota_status's answers listed (rig.ota-status/1 with --json); the number of boards that gave none
+int list_slots(const std::vector<bus::BoardTarget>& targets, const std::vector<bus::LinkOutcome>& got, bool json, const io::Streams& streams) {
   int failed = 0;
   nlohmann::ordered_json doc;
   doc["schema"] = "rig.ota-status/1";
@@ -67,9 +68,50 @@ int ota_push_status(const RobotLink& o, const io::Streams& streams) {
     }
     doc["boards"].push_back(std::move(b));
   }
-  if (o.json) streams.out << doc.dump(2) << '\n';
+  if (json) streams.out << doc.dump(2) << '\n';
   else streams.out << table;
-  return failed > 0 ? 1 : 0;
+  return failed;
+}
+
+} // namespace
+
+int ota_push_status(const RobotLink& o, const io::Streams& streams) {
+  if (o.targets.empty()) fail_usage("name the boards: 'leg*.joint*', leg1.joint2, ...");
+  const auto targets = leg_board_targets(o.targets);
+  return list_slots(targets, ask_all(o, targets, rigfw::MessageId::ota_status), o.json, streams) > 0 ? 1 : 0;
+}
+
+int ota_push_reboot(const RobotLink& o, double boot_wait_s, const io::Streams& streams) {
+  if (o.targets.empty()) fail_usage("name the boards to reboot: 'leg*.joint*', leg1.joint2, ...");
+  const auto targets = leg_board_targets(o.targets);
+  const auto transport = open_robot(o);
+  bus::LinkGroup group(*transport, link_options(o));
+  std::vector<bus::LinkOutcome> got(targets.size());
+  for (const auto& t : targets) group.start(t.address, rigfw::MessageId::ota_reboot, {});
+  while (group.busy())
+    for (bus::LinkOutcome& r : group.poll(bus::Millis(200)))
+      for (std::size_t k = 0; k < targets.size(); ++k)
+        if (targets[k].address == r.peer) got[k] = std::move(r);
+  for (std::size_t k = 0; k < targets.size(); ++k)
+    if (got[k].kind == bus::LinkOutcome::Kind::refused)
+      fail_operation(fmt::format("{}: the board refused the reboot: {}{}", targets[k].name, rigfw::fault_name(got[k].fault),
+                                 got[k].fault == rigfw::Fault::refused_in_state ? " (it is running: bus-send estop first)" : ""));
+  // each board's status once it is back from its bootloader (a swap stalls it for seconds)
+  using Clock = std::chrono::steady_clock;
+  const auto give_up = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(boot_wait_s));
+  std::vector<bool> back(targets.size(), false);
+  for (;;) {
+    for (std::size_t k = 0; k < targets.size(); ++k)
+      if (!back[k] && !group.waiting(targets[k].address)) group.start(targets[k].address, rigfw::MessageId::ota_status, {});
+    if (!group.busy()) break;
+    for (bus::LinkOutcome& r : group.poll(bus::Millis(200)))
+      for (std::size_t k = 0; k < targets.size(); ++k)
+        if (targets[k].address == r.peer) {
+          back[k] = r.kind != bus::LinkOutcome::Kind::lost || Clock::now() >= give_up;
+          got[k] = std::move(r);
+        }
+  }
+  return list_slots(targets, got, o.json, streams) > 0 ? 1 : 0;
 }
 
 int ota_push_confirm(const RobotLink& o, const io::Streams& streams) {

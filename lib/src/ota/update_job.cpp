@@ -42,6 +42,11 @@ std::vector<bus::BoardTarget> of_type(const std::vector<bus::BoardTarget>& targe
   return kept;
 }
 
+// the result as the summary says it: a rollback's success is "rolled back"
+std::string result_word(BoardUpdate::Result r, const std::string& what) {
+  return what == "rollback" && r == BoardUpdate::Result::updated ? "rolled back" : result_name(r);
+}
+
 // the summary table, or the JSON report (rig.ota-push/1)
 void report(const std::vector<BoardJob>& jobs, const std::string& what, const std::string& image, bool json, std::ostream& out) {
   if (json) {
@@ -59,7 +64,7 @@ void report(const std::vector<BoardJob>& jobs, const std::string& what, const st
       t["from"] = slot_text(u.before());
       t["to"] = slot_text(u.goal());
       t["running"] = slot_text(u.running());
-      t["result"] = result_name(u.result());
+      t["result"] = result_word(u.result(), what);
       t["image_bytes"] = u.image_bytes();
       t["bytes_sent"] = u.bytes_sent();
       t["seconds"] = std::round(j.seconds() * 1000) / 1000;
@@ -70,11 +75,11 @@ void report(const std::vector<BoardJob>& jobs, const std::string& what, const st
     out << doc.dump(2) << '\n';
     return;
   }
-  out << fmt::format("{:<12} {:<8} {:<8} {:<10} {:>8} {:>8}  {}\n", "board", "from", "to", "result", "bytes", "seconds", "note");
+  out << fmt::format("{:<12} {:<8} {:<8} {:<11} {:>8} {:>8}  {}\n", "board", "from", "to", "result", "bytes", "seconds", "note");
   for (const BoardJob& j : jobs) {
     const BoardUpdate& u = j.update;
-    out << fmt::format("{:<12} {:<8} {:<8} {:<10} {:>8} {:>8.1f}  {}\n", j.target.name, slot_text(u.before()), slot_text(u.goal()),
-                       result_name(u.result()), u.bytes_sent(), j.seconds(), u.message());
+    out << fmt::format("{:<12} {:<8} {:<8} {:<11} {:>8} {:>8.1f}  {}\n", j.target.name, slot_text(u.before()), slot_text(u.goal()),
+                       result_word(u.result(), what), u.bytes_sent(), j.seconds(), u.message());
   }
 }
 
@@ -159,10 +164,9 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
     write_journal(o.journal, journal);
   });
   report(jobs, "update", image_path, o.link.json, streams.out);
-  const int status = exit_status(jobs, streams.err, "updated");
-  if (journal.finished()) std::filesystem::remove(o.journal);
-  else streams.err << fmt::format("ota-push: '{}' keeps the boards not updated: ota-push --resume tries them again\n", o.journal);
-  return status;
+  // every board has ended, well or not (the summary says which): nothing is left to resume
+  std::filesystem::remove(o.journal);
+  return exit_status(jobs, streams.err, "updated");
 }
 
 int ota_push_rollback(const RollbackOptions& o, const io::Streams& streams) {

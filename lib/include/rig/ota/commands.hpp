@@ -72,6 +72,10 @@ int ota_push_rollback(const RollbackOptions& options, const io::Streams& streams
 //! Lists each target's boot phase, both slots' versions and its self-test; 0, or 1 when a board
 //! did not answer.
 int ota_push_status(const RobotLink& options, const io::Streams& streams);
+//! Restarts each target (its bootloader carries an update on: swaps in a staged image, reverts
+//! one on trial that was not confirmed), then lists its status once it is back, within
+//! `boot_wait_s`; 0, or 1 when a board did not come back.
+int ota_push_reboot(const RobotLink& options, double boot_wait_s, const io::Streams& streams);
 //! Confirms the image each target has on trial; 0, or 1 when one was not on trial or did not answer.
 int ota_push_confirm(const RobotLink& options, const io::Streams& streams);
 

@@ -3,7 +3,7 @@
 // written whole (to a temporary file, then renamed) at every change of stage, so a run cut short
 // (the host's power, a kill, Ctrl-C) is taken up by `ota-push --resume` where it was. The boards
 // themselves say where their transfers are; the journal says which boards, which image, and
-// which of them had finished.
+// which of them had finished. A run that reaches its end removes it, whatever the boards' results.
 #include <string>
 #include <vector>
 
