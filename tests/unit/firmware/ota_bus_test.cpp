@@ -301,3 +301,102 @@ TEST_CASE("ota over the bus: a board's whole update, reboot, swap and self-test,
   CHECK(first.bytes_sent() == image.size());
   MESSAGE("a whole update: " << took / 1000.0 << " ms of emulated time, " << first.bytes_sent() << " bytes sent");
 }
+
+namespace {
+
+// the whole updates (check, push, reboot, swap, self-test) of `legs`' boards (host end, image),
+// the boards of a leg one after the other, the legs at once, each leg's current board with one
+// request out at a time, a board found restarted greeted anew; unanswered in 30 ms: lost. Returns
+// the emulated time from the first request to the last board's end.
+std::uint32_t update_all(Robot& r, Host& h, const std::vector<std::vector<std::pair<std::size_t, std::vector<std::uint8_t>>>>& legs) {
+  struct Leg {
+    std::size_t at = 0;
+    std::optional<rig::ota::BoardUpdate> update;
+    std::optional<rig::ota::BusPush::Request> out; // the request waiting (or, while greeting, to send)
+    bool greeting = false;
+    std::uint32_t sent_us = 0;
+  };
+  std::vector<Leg> state(legs.size());
+  const std::uint32_t start = r.now_us;
+  std::uint8_t wire[rigfw::max_wire_bytes];
+  const auto send = [&](Leg& s, rigfw::LinkRequester& end) {
+    s.greeting = !end.greeted();
+    h.write(wire, s.greeting ? end.hello(wire) : end.request(s.out->id, s.out->payload.data(), static_cast<std::uint8_t>(s.out->payload.size()), true, wire));
+    s.sent_us = r.now_us;
+  };
+  for (;;) {
+    REQUIRE(r.now_us - start < 300'000'000u);
+    bool busy = false;
+    for (std::size_t l = 0; l < legs.size(); ++l) {
+      Leg& s = state[l];
+      if (s.update && s.update->ended()) {
+        REQUIRE_MESSAGE(s.update->result() == rig::ota::BoardUpdate::Result::updated, s.update->message());
+        s.update.reset();
+        ++s.at;
+      }
+      if (s.at == legs[l].size()) continue;
+      busy = true;
+      rigfw::OtaHeader header;
+      if (!s.update) {
+        REQUIRE(rigfw::decode_ota_header(legs[l][s.at].second.data(), header) == rigfw::OtaHeaderStatus::ok);
+        s.update.emplace(legs[l][s.at].second, header, rig::ota::UpdateOptions{});
+      }
+      if (s.out) continue;
+      s.out = s.update->next(at_us(r.now_us));
+      if (s.out) send(s, h.ends[legs[l][s.at].first]);
+    }
+    if (!busy) return r.now_us - start;
+    r.step();
+    // the answers, each to the update whose end it answers
+    for (char c : r.host_line.sent) {
+      if (h.d.push(static_cast<std::uint8_t>(c)) != rigfw::FrameStatus::ok) continue;
+      for (std::size_t l = 0; l < legs.size(); ++l) {
+        Leg& s = state[l];
+        if (!s.out) continue;
+        auto& end = h.ends[legs[l][s.at].first];
+        const rigfw::LinkResponse resp = end.receive(h.d.header(), h.d.payload());
+        if (resp.result == LinkResult::greeted && s.greeting) {
+          send(s, end);
+        } else if (resp.result == LinkResult::done && !s.greeting) {
+          s.update->answered({resp.id, std::vector<std::uint8_t>(resp.payload, resp.payload + resp.len)}, at_us(r.now_us));
+          s.out.reset();
+        } else if (resp.result == LinkResult::refused) {
+          s.update->refused(resp.fault, resp.detail);
+          s.out.reset();
+        } else if (resp.result == LinkResult::not_executed) {
+          send(s, end); // restarted before it saw it: greeted, then asked again
+        } else if (resp.result == LinkResult::uncertain) {
+          s.update->lost(at_us(r.now_us));
+          s.out.reset();
+        }
+      }
+    }
+    r.host_line.sent.clear();
+    for (std::size_t l = 0; l < legs.size(); ++l) {
+      Leg& s = state[l];
+      if (s.out && r.now_us - s.sent_us > 30'000) {
+        h.ends[legs[l][s.at].first].give_up();
+        s.update->lost(at_us(r.now_us));
+        s.out.reset();
+      }
+    }
+  }
+}
+
+} // namespace
+
+TEST_CASE("ota over the bus: twelve boards' whole updates, reboot and self-test included, in at most 1.3 times one leg's three") {
+  Fleet one(1);
+  const std::uint32_t t3 = update_all(one.s.r, one.s.h, one.legs);
+  Fleet all(4);
+  const std::uint32_t t12 = update_all(all.s.r, all.s.h, all.legs);
+  for (int l = 0; l < 4; ++l) {
+    CAPTURE(l);
+    CHECK(all.s.r.leg[l]->hip.firmware == rigfw::OtaVersion{1, 1, 0});
+    CHECK(all.s.r.leg[l]->joint1.firmware == rigfw::OtaVersion{1, 1, 0});
+    CHECK(all.s.r.leg[l]->joint2.firmware == rigfw::OtaVersion{1, 1, 0});
+  }
+  CHECK(t12 <= 1.3 * t3);
+  MESSAGE("whole updates over the bus: one leg's 3 boards in " << t3 / 1000.0 << " ms, all 12 in " << t12 / 1000.0 << " ms ("
+                                                               << double(t12) / t3 << " times) of emulated time");
+}
