@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     app.footer(R"(examples:
   ota-push -p robot --image joint-1.4.0.rigimg 'leg*.joint*'    update every spring joint, the four legs at once
   ota-push -p robot --image joint-1.4.0.rigimg leg2.joint1 --no-confirm   left on trial for ota-push confirm
+  ota-push -p robot --via wifi --image joint-1.4.0.rigimg 'leg*.joint*'   the boards fetch it from our HTTP server, all at once
   ota-push -p robot --resume                                     take up a run that was cut short (its journal)
   ota-push -p robot status 'leg*.joint*'                          each board's boot phase, slots and self-test
   ota-push -p robot confirm leg2.joint1                           keep the image on trial
@@ -41,7 +42,12 @@ exit status: 0 ok (every board updated), 1 a board failed (the summary says whic
     app.add_flag("--json", link.json, "the report as JSON (rig.ota-push/1, rig.ota-status/1, rig.ota-confirm/1)");
     app.add_option("--image", update.image, "the image to install (ota-push pack)")->type_name("IMAGE");
     app.add_option("--key", update.key, "require the image's signature by this public key")->type_name("KEY.pub");
-    app.add_option("--via", update.via, "the transport: bus (chunks through the main board)")->capture_default_str();
+    app.add_option("--via", update.via, "the transport: bus (chunks through the main board, one board of a leg at a time) or wifi (every board fetches from our HTTP server at once)")
+        ->check(rig::cli::one_of({"bus", "wifi"}))->capture_default_str();
+    app.add_option("--http-listen", update.http_listen, "--via wifi: where the image server listens, ADDR[:PORT] (port 0: any free one)")
+        ->type_name("ADDR[:PORT]")->capture_default_str();
+    app.add_option("--http-address", update.http_address, "--via wifi: the server's IPv4 address as the boards reach it (default: the listen address)")
+        ->type_name("IP");
     app.add_flag("--no-confirm", update.no_confirm, "leave the new image on trial after its self-test, for ota-push confirm");
     app.add_flag("--force", update.force, "allow a downgrade, or the running version again");
     app.add_flag("--resume", update.resume, "take up the journal's unfinished update");

@@ -36,6 +36,10 @@
 //   ota_status       nothing  ->  ota_slots phase:u8 (rigfw::BootPhase), then for the primary and
 //                    the secondary slot valid:u8 major:u16 minor:u16 patch:u16 (valid 0: no header),
 //                    then self_test:u8 (rigfw::SelfTestState) failure:u8 (rigfw::SelfTestFailure)
+//   ota_fetch        ip:4 port:u16 image_bytes:u32 flags:u8 (ota_finish's) path (the rest, from
+//                    '/'): fetch the image over WiFi by HTTP ranges (rigfw/ota_fetch.hpp)  ->  ota_progress
+//   ota_fetch_status nothing  ->  ota_fetch_state state:u8 status:u8 next_offset:u32 check:u8
+//                    http_status:u16 cuts:u16 body_bytes:u32 reserved:3
 #include <stddef.h>
 #include <stdint.h>
 
@@ -44,7 +48,7 @@
 
 namespace rigfw {
 
-inline constexpr uint16_t schema_version = 5; //!< raised with every change to the tables (2: body_twist; 3: the ota messages; 4: the timed streams; 5: ota_reboot, the self-test in ota_slots)
+inline constexpr uint16_t schema_version = 5; //!< raised with every change to the tables (2: body_twist; 3: the ota messages; 4: the timed streams; 5: ota_reboot, the self-test in ota_slots, the fetch over WiFi)
 
 //! What a message is for; each purpose owns a fixed range of ids.
 enum class MessageGroup : uint8_t { link = 0, legs = 1, parameters = 2, control = 3, identity = 4, telemetry = 5, ota = 6 };
@@ -103,7 +107,10 @@ inline constexpr MessageGroupRange message_group_ranges[] = {
   X(ota_rollback, 0xE6, ota, 0, 0)                      \
   X(ota_status, 0xE7, ota, 0, 0)                        \
   X(ota_slots, 0xE8, ota, 17, 17)                       \
-  X(ota_reboot, 0xE9, ota, 0, 0)
+  X(ota_reboot, 0xE9, ota, 0, 0)                        \
+  X(ota_fetch, 0xEA, ota, 12, 240)                      \
+  X(ota_fetch_status, 0xEB, ota, 0, 0)                  \
+  X(ota_fetch_state, 0xEC, ota, 18, 18)
 
 // The fault table: name, code, and what the optional detail byte of a NACK then holds. Ranges:
 // 0x01-0x0F the frame's content, 0x10-0x1F sessions, 0x20-0x2F the board's state, 0x30-0x3F

@@ -13,6 +13,9 @@
 //   ota_confirm     the image on trial confirmed;  ota_rollback: the previous image back at the
 //                   next boot
 //   ota_reboot      acknowledged, then the board restarts: its bootloader carries the update on
+//   ota_fetch       staging begins, and the board fetches the image itself over WiFi by HTTP
+//                   ranges (rigfw/ota_fetch.hpp; not_supported on a board without);
+//                   ota_fetch_status: where that fetch is (ota_fetch_state)
 //   ota_status      ota_slots: the update's phase (on trial, reverting, ...), both slots'
 //                   versions, read from the flash, and this boot's self-test (what ota-push
 //                   status lists)
@@ -25,6 +28,7 @@
 #include "rigfw/frame.hpp"
 #include "rigfw/link_endpoint.hpp"
 #include "rigfw/boot_journal.hpp"
+#include "rigfw/ota_fetch.hpp"
 #include "rigfw/ota_slot_check.hpp"
 #include "rigfw/ota_transfer.hpp"
 #include "righal/image_verifier.hpp"
@@ -33,17 +37,18 @@ namespace rigfw {
 
 inline constexpr size_t ota_progress_bytes = 6;
 inline constexpr size_t ota_slots_bytes = 17;
-inline constexpr uint8_t ota_finish_force = 0x01;         //!< ota_finish: a downgrade allowed
-inline constexpr uint8_t ota_finish_host_confirms = 0x02; //!< ota_finish: the host confirms after the self-test
 
 //! True for the ids answer_ota() takes.
 constexpr bool is_ota_message(MessageId id) {
   return id == MessageId::ota_start || id == MessageId::ota_chunk || id == MessageId::ota_query || id == MessageId::ota_finish ||
-         id == MessageId::ota_confirm || id == MessageId::ota_rollback || id == MessageId::ota_status || id == MessageId::ota_reboot;
+         id == MessageId::ota_confirm || id == MessageId::ota_rollback || id == MessageId::ota_status || id == MessageId::ota_reboot ||
+         id == MessageId::ota_fetch || id == MessageId::ota_fetch_status;
 }
 
 //! True for the ota requests that only read (always answered, whatever the board's state).
-constexpr bool is_ota_reading(MessageId id) { return id == MessageId::ota_query || id == MessageId::ota_status; }
+constexpr bool is_ota_reading(MessageId id) {
+  return id == MessageId::ota_query || id == MessageId::ota_status || id == MessageId::ota_fetch_status;
+}
 
 //! ota_slots: the update's phase and both slots' versions, from the flash, then `test`'s state
 //! and failure.
@@ -79,6 +84,19 @@ inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard bo
   if (id == MessageId::ota_reboot) {
     ota.request_reboot();
     return LinkAnswer{};
+  }
+  if (id == MessageId::ota_fetch_status) {
+    OtaFetchReport none;
+    return link_data(MessageId::ota_fetch_state, static_cast<uint8_t>(put_fetch_report(reply, ota.fetch() != nullptr ? ota.fetch()->report() : none)));
+  }
+  if (id == MessageId::ota_fetch) {
+    OtaFetchRequest f;
+    if (ota.fetch() == nullptr) return link_refusal(Fault::not_supported, 0); // a board without WiFi
+    if (!get_fetch_request(payload, len, f)) return link_refusal(Fault::bad_payload, 0);
+    OtaTransferReply r = ota.query();
+    if (!repeat) r.status = ota.fetch()->start(f, ota, flash);
+    r.next_offset = ota.stager().next_offset();
+    return link_data(MessageId::ota_progress, static_cast<uint8_t>(put_ota_progress(reply, r)));
   }
   OtaTransferReply r = ota.query();
   if (!repeat || id == MessageId::ota_chunk) {

@@ -80,6 +80,8 @@ class OtaStager {
   //! The offset of the next byte the board wants (0 before begin()).
   [[nodiscard]] uint32_t next_offset() const { return next_offset_; }
   [[nodiscard]] bool receiving() const { return receiving_; }
+  //! The size of the image being received (begin()'s).
+  [[nodiscard]] uint32_t image_bytes() const { return image_bytes_; }
   [[nodiscard]] const OtaLayout& layout() const { return layout_; }
 
   //! Writes the last page, checks the image and marks it to test. `check` says why an image was

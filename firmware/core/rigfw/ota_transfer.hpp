@@ -11,6 +11,12 @@
 
 namespace rigfw {
 
+inline constexpr uint8_t ota_finish_force = 0x01;         //!< ota_finish's flags: a downgrade allowed
+inline constexpr uint8_t ota_finish_host_confirms = 0x02; //!< the host confirms after the self-test
+inline constexpr uint8_t ota_fetch_resume = 0x04;         //!< ota_fetch: go on with a transfer of this size under way
+
+class OtaFetch; // rigfw/ota_fetch.hpp: the same transfer fetched over WiFi
+
 //! What the board answers to every transfer request.
 struct OtaTransferReply {
   OtaStageStatus status = OtaStageStatus::ok;
@@ -56,6 +62,9 @@ class OtaTransfer {
   //! ota_reboot was answered: the board restarts (its bootloader runs) once the answer is out.
   [[nodiscard]] bool reboot_requested() const { return reboot_requested_; }
   void request_reboot() { reboot_requested_ = true; }
+  //! The board's fetch over WiFi, when it has one (it polls it in its loop; ota_fetch starts it).
+  void attach_fetch(OtaFetch* fetch) { fetch_ = fetch; }
+  [[nodiscard]] OtaFetch* fetch() const { return fetch_; }
 
  private:
   [[nodiscard]] OtaTransferReply reply(OtaStageStatus s) const {
@@ -68,6 +77,7 @@ class OtaTransfer {
   OtaStager stager_;
   OtaSelfTest self_test_;
   bool reboot_requested_ = false;
+  OtaFetch* fetch_ = nullptr;
 };
 
 } // namespace rigfw

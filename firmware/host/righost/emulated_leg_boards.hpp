@@ -12,7 +12,8 @@
 // whose sensors do not answer, so that their test fails. The flash stalls the CPU as the SAMD21's
 // does: while it is busy (a row erased, a page written, the bootloader's swap) the board neither
 // runs nor answers, and an answer written before the stall leaves when it ends. ota_reboot
-// restarts the board once its answer is out.
+// restarts the board once its answer is out. Its WiFi is a real TCP client on the host
+// (righost/host_tcp_client.hpp), through which ota_fetch has it fetch an image by HTTP ranges.
 #include <cstdint>
 #include <cstring>
 #include <functional>
@@ -23,10 +24,12 @@
 #include "joint/joint_link.hpp"
 #include "rigfw/boot_loader.hpp"
 #include "rigfw/link_port.hpp"
+#include "rigfw/ota_fetch.hpp"
 #include "rigfw/ota_image.hpp"
 #include "rigfw/sha256.hpp"
 #include "righost/emulated_samd21_flash.hpp"
 #include "righost/hip_host.hpp"
+#include "righost/host_tcp_client.hpp"
 #include "righost/joint_host.hpp"
 #include "righost/sodium_verifier.hpp"
 
@@ -83,6 +86,8 @@ struct EmulatedLegBoardCore {
   HeldLine line;
   std::optional<rigfw::OtaTransfer> ota;
   std::optional<rigfw::LinkPort> port;
+  HostTcpClient wifi{clock};
+  rigfw::OtaFetch fetch; //!< this boot's fetch over WiFi
   rigfw::OtaBoard board;
   rigfw::OtaVersion firmware{1, 0, 0}; //!< the version running, as the last boot named it
   rigfw::BootResult last_boot;
@@ -105,6 +110,9 @@ struct EmulatedLegBoardCore {
     // the swap's rows stall the CPU: the board starts when they are done
     stall(flash.stalled_us - stalled);
     ota.emplace(rigfw::joint_ota_layout);
+    wifi.close();
+    fetch = rigfw::OtaFetch{};
+    ota->attach_fetch(&fetch);
     port.reset();
     line.held.clear();
     if (last_boot.outcome != rigfw::BootOutcome::run_confirmed && last_boot.outcome != rigfw::BootOutcome::run_trial) return false;
@@ -115,6 +123,12 @@ struct EmulatedLegBoardCore {
     return true;
   }
   [[nodiscard]] bool sensors_answer() const { return !(self_test_fails && self_test_fails(firmware)); }
+  //! The fetch's pass of the board's loop (a WiFi update under way).
+  void poll_fetch() { fetch.poll(wifi, *ota, flash, board, verifier, clock.us / 1000u); }
+  //! True while a fetch over WiFi is under way.
+  [[nodiscard]] bool fetching() const {
+    return fetch.report().state == rigfw::OtaFetchState::connecting || fetch.report().state == rigfw::OtaFetchState::fetching;
+  }
   //! True while the flash keeps the CPU waiting at clock reading `now_us`.
   [[nodiscard]] bool stalled(std::uint32_t now_us) const { return static_cast<std::int32_t>(now_us - busy_until_us_) < 0; }
   //! The flash's stall since the last look, from `now_us` on.
@@ -173,6 +187,7 @@ struct EmulatedJointBoard : EmulatedLegBoardCore {
     if (ota->reboot_requested() && line.held.empty()) return boot(session_base_);
     port->poll(line, *link);
     if (app->tick(io)) (void)ota->self_test().step(app->telemetry(), ota->stager(), flash);
+    poll_fetch();
     note_stall(now_us);
     if (!stalled(now_us)) line.release();
   }
@@ -212,6 +227,7 @@ struct EmulatedHipBoard : EmulatedLegBoardCore {
     if (ota->reboot_requested() && line.held.empty()) return boot(session_base_);
     port->poll(line, *link);
     if (app->tick(io)) (void)ota->self_test().step(app->telemetry(), ota->stager(), flash);
+    poll_fetch();
     note_stall(now_us);
     if (!stalled(now_us)) line.release();
   }

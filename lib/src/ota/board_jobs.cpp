@@ -61,7 +61,8 @@ std::vector<ProgressRow> rows_of(const std::vector<BoardJob>& jobs, Clock::time_
     r.name = j.target.name;
     r.stage = j.update.ended() ? result_name(j.update.result()) : j.begun ? BoardUpdate::stage_name(j.update.stage()) : "waiting";
     r.total = j.update.image_bytes();
-    r.have = j.update.stage() == BoardUpdate::Stage::push ? j.update.offset() : j.update.bytes_sent() > 0 ? r.total : 0;
+    const bool moving = j.update.stage() == BoardUpdate::Stage::push || j.update.stage() == BoardUpdate::Stage::fetch;
+    r.have = moving ? j.update.offset() : j.update.bytes_sent() > 0 ? r.total : 0;
     r.seconds = j.begun ? std::chrono::duration<double>((j.update.ended() ? j.ended : now) - j.started).count() : 0;
     rows.push_back(std::move(r));
   }
@@ -69,10 +70,11 @@ std::vector<ProgressRow> rows_of(const std::vector<BoardJob>& jobs, Clock::time_
 }
 } // namespace
 
-void drive_jobs(bus::LinkGroup& group, std::vector<BoardJob>& jobs, ProgressView& view, const std::function<void(const BoardJob&)>& changed) {
-  // per leg, its jobs in order; the first that has not ended is the leg's current one
+void drive_jobs(bus::LinkGroup& group, std::vector<BoardJob>& jobs, ProgressView& view, const std::function<void(const BoardJob&)>& changed,
+                bool all_at_once) {
+  // per leg (or per board), its jobs in order; the first that has not ended is its current one
   std::map<int, std::vector<std::size_t>> legs;
-  for (std::size_t k = 0; k < jobs.size(); ++k) legs[leg_of(jobs[k].target)].push_back(k);
+  for (std::size_t k = 0; k < jobs.size(); ++k) legs[all_at_once ? static_cast<int>(k) : leg_of(jobs[k].target)].push_back(k);
   std::map<std::uint8_t, std::size_t> by_address;
   for (std::size_t k = 0; k < jobs.size(); ++k) by_address[jobs[k].target.address] = k;
   std::vector<BoardUpdate::Stage> seen(jobs.size(), BoardUpdate::Stage::check);

@@ -37,9 +37,11 @@ int leg_of(const bus::BoardTarget& t);
 std::unique_ptr<bus::Transport> open_robot(const RobotLink& link);
 bus::LinkOptions link_options(const RobotLink& link);
 
-//! Runs `jobs` to their ends: each leg's boards in turn, the legs at once; `changed` is called
-//! after each change of a job's stage; the progress drawn as they go.
-void drive_jobs(bus::LinkGroup& group, std::vector<BoardJob>& jobs, ProgressView& view, const std::function<void(const BoardJob&)>& changed);
+//! Runs `jobs` to their ends: each leg's boards in turn, the legs at once (`all_at_once`: every
+//! board at once, as over WiFi, where the bus carries only the boards' short questions);
+//! `changed` is called after each change of a job's stage; the progress drawn as they go.
+void drive_jobs(bus::LinkGroup& group, std::vector<BoardJob>& jobs, ProgressView& view, const std::function<void(const BoardJob&)>& changed,
+                bool all_at_once = false);
 
 //! The result's word in the summary: updated, on trial, up to date, failed.
 const char* result_name(BoardUpdate::Result r);

@@ -5,6 +5,8 @@
 
 #include "rig/ota/image_file.hpp"
 #include "rigfw/board_state.hpp"
+#include "rigfw/frame.hpp"
+#include "rigfw/ota_transfer.hpp"
 
 namespace rig::ota {
 
@@ -21,6 +23,7 @@ const char* BoardUpdate::stage_name(Stage s) {
   switch (s) {
     case Stage::check: return "checking";
     case Stage::push: return "sending";
+    case Stage::fetch: return "fetching";
     case Stage::rollback: return "rollback";
     case Stage::reboot: return "rebooting";
     case Stage::trial: return "self-test";
@@ -57,7 +60,23 @@ void BoardUpdate::go_reboot(Stage then) {
 std::optional<BusPush::Request> BoardUpdate::next(Clock::time_point now) {
   switch (stage_) {
     case Stage::check: return BusPush::Request{MessageId::ota_status, {}};
-    case Stage::push: return push_->next();
+    case Stage::push:
+      if (options_.wifi) {
+        // ota_fetch: the server's address, the image's size, the finish's flags, the path
+        const FetchFrom& w = *options_.wifi;
+        std::vector<std::uint8_t> p(w.ip.begin(), w.ip.end());
+        p.resize(rigfw::ota_fetch_fixed_bytes);
+        rigfw::detail::put_u16(p.data() + 4, w.port);
+        rigfw::detail::put_u32(p.data() + 6, static_cast<std::uint32_t>(image_.size()));
+        p[10] = static_cast<std::uint8_t>((options_.force ? rigfw::ota_finish_force : 0) | (options_.no_confirm ? rigfw::ota_finish_host_confirms : 0) |
+                                          (options_.resume ? rigfw::ota_fetch_resume : 0));
+        p.insert(p.end(), w.path.begin(), w.path.end());
+        return BusPush::Request{MessageId::ota_fetch, std::move(p)};
+      }
+      return push_->next();
+    case Stage::fetch:
+      if (not_before_ && now < *not_before_) return std::nullopt;
+      return BusPush::Request{MessageId::ota_fetch_status, {}};
     case Stage::rollback: return BusPush::Request{MessageId::ota_rollback, {}};
     case Stage::reboot: return BusPush::Request{MessageId::ota_reboot, {}};
     case Stage::trial:
@@ -81,12 +100,42 @@ void BoardUpdate::answered(const bus::LinkReply& reply, Clock::time_point now) {
       after_status(s, now);
       return;
     }
-    case Stage::push: {
+    case Stage::push:
+      if (options_.wifi) {
+        BusProgress p;
+        if (reply.id != MessageId::ota_progress || !read_progress(reply.payload, p)) return fail("the board's answer to ota_fetch is not its progress");
+        if (p.status != rigfw::OtaStageStatus::ok) return fail(fmt::format("the board refused the fetch: {}", rigfw::ota_stage_status_name(p.status)));
+        stage_ = Stage::fetch;
+        not_before_ = now + options_.poll_every;
+        return;
+      }
+      {
       BusProgress p;
       if (reply.id != MessageId::ota_progress || !read_progress(reply.payload, p)) return fail("the board's answer to the transfer is not its progress");
       push_->answered(p);
       if (push_->failed()) return fail(push_->error());
       if (push_->done()) go_reboot(Stage::trial);
+      return;
+      }
+    case Stage::fetch: {
+      if (reply.id != MessageId::ota_fetch_state || reply.payload.size() != rigfw::ota_fetch_state_bytes)
+        return fail("the board's answer to ota_fetch_status is not its fetch's state");
+      const std::uint8_t* q = reply.payload.data();
+      fetched_.state = static_cast<rigfw::OtaFetchState>(q[0]);
+      fetched_.status = static_cast<rigfw::OtaStageStatus>(q[1]);
+      fetched_.next_offset = rigfw::detail::get_u32(q + 2);
+      fetched_.check = static_cast<rigfw::OtaCheck>(q[6]);
+      fetched_.http_status = rigfw::detail::get_u16(q + 7);
+      fetched_.cuts = rigfw::detail::get_u16(q + 9);
+      fetched_.body_bytes = rigfw::detail::get_u32(q + 11);
+      not_before_ = now + options_.poll_every;
+      if (fetched_.state == rigfw::OtaFetchState::finished) return go_reboot(Stage::trial);
+      if (fetched_.state == rigfw::OtaFetchState::failed) {
+        if (fetched_.check != rigfw::OtaCheck::ok) return fail(fmt::format("the board refused the image: {}", rigfw::ota_check_name(fetched_.check)));
+        return fail(fmt::format("the board's fetch failed at offset {}: {} (HTTP status {})", fetched_.next_offset,
+                                rigfw::ota_stage_status_name(fetched_.status), fetched_.http_status));
+      }
+      if (fetched_.state == rigfw::OtaFetchState::idle) return fail("the board is not fetching (it restarted?)");
       return;
     }
     case Stage::rollback: {
@@ -143,7 +192,7 @@ void BoardUpdate::after_status(const BoardSlots& s, Clock::time_point now) {
     if (s.primary && *goal_ < *s.primary && !options_.force)
       return fail(fmt::format("the image's {} is older than the running {}: a downgrade (--force allows it)", goal, running));
     stage_ = Stage::push;
-    push_.emplace(image_, options_.chunk_bytes, BusPush::Options{options_.force, options_.no_confirm, options_.resume, 5});
+    if (!options_.wifi) push_.emplace(image_, options_.chunk_bytes, BusPush::Options{options_.force, options_.no_confirm, options_.resume, 5});
     return;
   }
   running_ = s.primary;
@@ -183,7 +232,8 @@ void BoardUpdate::refused(rigfw::Fault fault, std::uint8_t detail) {
   if (fault == rigfw::Fault::refused_in_state)
     return fail(fmt::format("the board is {}: it takes an update only when stopped (bus-send estop first)",
                             rigfw::state_name(static_cast<rigfw::BoardState>(detail))));
-  if (stage_ == Stage::push) {
+  if (stage_ == Stage::push && options_.wifi && fault == rigfw::Fault::not_supported) return fail("the board has no WiFi to fetch with: --via bus");
+  if (stage_ == Stage::push && push_) {
     push_->refused(fault);
     return fail(push_->error());
   }
@@ -198,8 +248,17 @@ void BoardUpdate::lost(Clock::time_point now) {
       if (++unanswered_ >= status_attempts) fail(stage_ == Stage::check ? "no answer to ota_status" : "no answer to ota_rollback");
       return;
     case Stage::push:
+      if (!push_) {
+        // ota_fetch unanswered: asked again (a repeat is answered with where things are)
+        if (++unanswered_ >= status_attempts) fail("no answer to ota_fetch");
+        return;
+      }
       push_->lost();
       if (push_->failed()) fail(push_->error());
+      return;
+    case Stage::fetch:
+      not_before_ = now + options_.poll_every;
+      if (++unanswered_ >= status_attempts) fail("no answer to ota_fetch_status");
       return;
     case Stage::reboot:
       // lost on the way, or the board restarted before its answer got out: its status says which

@@ -8,6 +8,7 @@ target_sources(rig PRIVATE
   src/ota/commands.cpp
   src/ota/bus_push.cpp
   src/ota/pipelined_push.cpp
+  src/ota/image_server.cpp
   src/ota/board_slots.cpp
   src/ota/board_update.cpp
   src/ota/update_job.cpp

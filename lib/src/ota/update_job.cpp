@@ -2,6 +2,10 @@
 // user gave is checked first (the image as the board will check it, the targets, the journal),
 // then the port is opened and the boards' updates run (board_jobs.hpp), each stage written to the
 // journal; the summary (or --json) is written when all have ended.
+#include <arpa/inet.h>
+
+#include <array>
+#include <cstring>
 #include <filesystem>
 #include <ostream>
 
@@ -12,6 +16,7 @@
 #include "rig/io/error.hpp"
 #include "rig/ota/commands.hpp"
 #include "rig/ota/image_file.hpp"
+#include "rig/ota/image_server.hpp"
 #include "rig/ota/update_journal.hpp"
 #include "rigfw/sha256.hpp"
 
@@ -45,6 +50,38 @@ std::vector<bus::BoardTarget> of_type(const std::vector<bus::BoardTarget>& targe
 // the result as the summary says it: a rollback's success is "rolled back"
 std::string result_word(BoardUpdate::Result r, const std::string& what) {
   return what == "rollback" && r == BoardUpdate::Result::updated ? "rolled back" : result_name(r);
+}
+
+// where the image server listens, and the address the boards are told
+struct HttpPlace {
+  std::string listen;
+  std::uint16_t port = 0;
+  std::array<std::uint8_t, 4> told{};
+};
+
+std::array<std::uint8_t, 4> ipv4(const std::string& text, const char* flag) {
+  std::array<std::uint8_t, 4> ip{};
+  in_addr a{};
+  if (::inet_pton(AF_INET, text.c_str(), &a) != 1) fail_usage(fmt::format("{} {}: expected an IPv4 address (the boards' WiFi reaches it)", flag, text));
+  std::memcpy(ip.data(), &a.s_addr, 4);
+  return ip;
+}
+
+HttpPlace http_place(const UpdateJobOptions& o) {
+  HttpPlace h;
+  const auto colon = o.http_listen.rfind(':');
+  h.listen = o.http_listen.substr(0, colon);
+  if (colon != std::string::npos) {
+    const std::string port = o.http_listen.substr(colon + 1);
+    char* end = nullptr;
+    const long p = std::strtol(port.c_str(), &end, 10);
+    if (port.empty() || *end != 0 || p < 0 || p > 65535) fail_usage(fmt::format("--http-listen {}: expected ADDR[:PORT], the port 0 to 65535", o.http_listen));
+    h.port = static_cast<std::uint16_t>(p);
+  }
+  const std::string told = o.http_address.empty() ? h.listen : o.http_address;
+  if (told == "0.0.0.0") fail_usage("--http-listen 0.0.0.0: name the address the boards reach it at with --http-address");
+  h.told = ipv4(told, o.http_address.empty() ? "--http-listen" : "--http-address");
+  return h;
 }
 
 // the summary table, or the JSON report (rig.ota-push/1)
@@ -97,7 +134,9 @@ int exit_status(const std::vector<BoardJob>& jobs, std::ostream& err, const std:
 } // namespace
 
 int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
-  if (o.via != "bus") fail_usage(fmt::format("--via {}: expected bus (the push in chunks through the main board)", o.via));
+  if (o.via != "bus" && o.via != "wifi")
+    fail_usage(fmt::format("--via {}: expected bus (the push in chunks through the main board) or wifi (the boards fetch the image from ota-push's HTTP server)", o.via));
+  const std::optional<HttpPlace> http = o.via == "wifi" ? std::optional<HttpPlace>(http_place(o)) : std::nullopt;
   // the journal: a resumed run's targets and image, or a fresh one (never over an unfinished one)
   UpdateJournal journal;
   std::string image_path = o.image;
@@ -135,13 +174,24 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
               Where{image_path});
   const std::vector<bus::BoardTarget> targets = of_type(leg_board_targets(patterns), checked.header.board, streams.err);
 
+  if (o.resume && journal.via != o.via)
+    fail_usage(fmt::format("the journal's update went --via {}; resume it so (--via {})", journal.via, journal.via));
   if (!o.resume) {
     journal = UpdateJournal{image_path, digest, version_text(checked.header.version), o.via, o.force, o.no_confirm, {}};
     for (const auto& t : targets) journal.targets.push_back({t.name, "pending"});
   }
   write_journal(o.journal, journal);
 
+  // over WiFi the boards fetch the image from our server, on a thread of its own from now on
+  std::unique_ptr<ImageServer> server;
   UpdateOptions u;
+  if (http) {
+    ImageServerOptions so;
+    so.listen = http->listen;
+    so.port = http->port;
+    server = std::make_unique<ImageServer>(image, "/" + std::filesystem::path(image_path).filename().string(), so);
+    u.wifi = FetchFrom{http->told, server->port(), server->path()};
+  }
   u.force = o.resume ? journal.force : o.force;
   u.no_confirm = o.resume ? journal.no_confirm : o.no_confirm;
   u.boot_wait = std::chrono::duration<double>(o.boot_wait_s);
@@ -150,7 +200,7 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
     UpdateOptions each = u;
     // a resumed transfer goes on from the board's offset
     for (const JournalTarget& jt : journal.targets)
-      if (jt.name == t.name && jt.stage == "sending") each.resume = o.resume;
+      if (jt.name == t.name && (jt.stage == "sending" || jt.stage == "fetching")) each.resume = o.resume;
     jobs.push_back({t, BoardUpdate(image, checked.header, each)});
   }
 
@@ -162,7 +212,7 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
       if (jt.name == j.target.name)
         jt.stage = j.update.ended() ? (j.update.result() == BoardUpdate::Result::failed ? "failed" : "done") : BoardUpdate::stage_name(j.update.stage());
     write_journal(o.journal, journal);
-  });
+  }, http.has_value());
   report(jobs, "update", image_path, o.link.json, streams.out);
   // every board has ended, well or not (the summary says which): nothing is left to resume
   std::filesystem::remove(o.journal);

@@ -201,7 +201,7 @@ bool WheelLegRobot::waits_for_host() const {
   // a leg board busy on its own changes what the host will be told
   const auto clock = static_cast<std::uint32_t>(r.now_us);
   const auto busy = [clock](const righost::EmulatedLegBoardCore& b) {
-    return b.stalled(clock) || b.ota->self_test().state() == rigfw::SelfTestState::running;
+    return b.stalled(clock) || b.ota->self_test().state() == rigfw::SelfTestState::running || b.fetching();
   };
   for (const auto& b : r.leg)
     if (busy(b->hip) || busy(b->joint[0]) || busy(b->joint[1])) return false;

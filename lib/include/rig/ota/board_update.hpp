@@ -9,9 +9,12 @@
 //   trial     ota_status until the self-test has ended: passed and confirmed (or left on trial
 //             for `ota-push confirm` with no_confirm); failed: rebooted once more, which reverts
 // A rollback (ota-push rollback) is the same with ota_rollback for the push: the image the
-// secondary slot kept goes on trial at the reboot.
+// secondary slot kept goes on trial at the reboot. Over WiFi the push is ota_fetch (the board
+// fetches the image from ota-push's server, rigfw/ota_fetch.hpp) and ota_fetch_status until the
+// fetch has finished.
 // It asks ota_status while the board is away (its swap stalls it for seconds) until `boot_wait`
 // has passed. Each request is one next(), then answered(), refused() or lost().
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -22,9 +25,17 @@
 #include "rig/bus/link_client.hpp"
 #include "rig/ota/board_slots.hpp"
 #include "rig/ota/bus_push.hpp"
+#include "rigfw/ota_fetch.hpp"
 #include "rigfw/ota_image.hpp"
 
 namespace rig::ota {
+
+//! Where a board fetches its image over WiFi: the server's address as the board reaches it.
+struct FetchFrom {
+  std::array<std::uint8_t, 4> ip{127, 0, 0, 1};
+  std::uint16_t port = 0;
+  std::string path; //!< "/joint-1.4.0.rigimg"
+};
 
 struct UpdateOptions {
   bool force = false;        //!< a downgrade (or the same version again) allowed
@@ -33,12 +44,13 @@ struct UpdateOptions {
   std::uint32_t chunk_bytes = 232;
   std::chrono::milliseconds poll_every{100}; //!< between status requests while the board boots
   std::chrono::duration<double> boot_wait{60}; //!< for the board to come back after a reboot
+  std::optional<FetchFrom> wifi; //!< the board fetches the image itself (none: the push in chunks)
 };
 
 class BoardUpdate {
  public:
   using Clock = std::chrono::steady_clock;
-  enum class Stage { check, push, rollback, reboot, trial, revert, done, failed };
+  enum class Stage { check, push, fetch, rollback, reboot, trial, revert, done, failed };
   //! How it ended.
   enum class Result { none, updated, on_trial, up_to_date, failed };
 
@@ -63,8 +75,10 @@ class BoardUpdate {
   //! The version it goes to (a rollback's once the board has said what it kept).
   [[nodiscard]] std::optional<rigfw::OtaVersion> goal() const { return goal_; }
   //! Image bytes sent in chunks, resent ones included; the board's offset; the image's size.
-  [[nodiscard]] std::uint64_t bytes_sent() const { return push_ ? push_->bytes_sent() : 0; }
-  [[nodiscard]] std::uint32_t offset() const { return push_ ? push_->board_offset() : 0; }
+  [[nodiscard]] std::uint64_t bytes_sent() const { return push_ ? push_->bytes_sent() : fetched_.body_bytes; }
+  [[nodiscard]] std::uint32_t offset() const { return push_ ? push_->board_offset() : fetched_.next_offset; }
+  //! Over WiFi: the connections the board lost mid-response and made again.
+  [[nodiscard]] std::uint32_t cuts() const { return fetched_.cuts; }
   [[nodiscard]] std::uint32_t image_bytes() const { return static_cast<std::uint32_t>(image_.size()); }
   [[nodiscard]] static const char* stage_name(Stage s);
 
@@ -81,6 +95,7 @@ class BoardUpdate {
   Stage after_reboot_ = Stage::trial; // trial, or revert (a failed self-test reverting)
   Result result_ = Result::none;
   std::optional<BusPush> push_;
+  rigfw::OtaFetchReport fetched_; // over WiFi: the board's last word on its fetch
   std::optional<rigfw::OtaVersion> before_, running_;
   std::optional<Clock::time_point> not_before_; // the next status poll
   Clock::time_point boot_deadline_;

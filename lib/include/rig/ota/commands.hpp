@@ -48,7 +48,9 @@ struct UpdateJobOptions {
   RobotLink link;
   std::string image;
   std::string key;             //!< require a signature by this public key (checked before anything is sent)
-  std::string via = "bus";
+  std::string via = "bus";       //!< bus, or wifi (the boards fetch from our image server)
+  std::string http_listen = "127.0.0.1:0"; //!< --http-listen ADDR[:PORT]: where the image server listens (wifi)
+  std::string http_address;    //!< --http-address IP: the server's address as the boards reach it (default: the listen address)
   bool no_confirm = false;
   bool force = false;
   bool resume = false;
