@@ -1,11 +1,13 @@
 // The update pushed in chunks over the bus (rigfw/ota_service.hpp through the boards' handlers),
 // from the host through the main board's routing and a leg bus at 1 Mbit/s, in emulated time: a
 // joint refuses it while running; stopped, it stages the image, and its next boot runs it on
-// trial. The link cut at every chunk and at the finish, the request or its answer lost: the host asks the board
-// where it is and goes on from there, so the bytes sent stay within the image and one chunk a cut.
-// Then twelve boards, the three of each leg one after the other and the legs at once, in at most
-// 1.3 times the time of one leg's three. The board side of issue 15's bus transport and the host's
-// push (rig/ota/bus_push.hpp); ota-push does not drive it yet. CI.
+// trial. The link cut at every chunk and at the finish, the request or its answer lost: the host
+// asks the board where it is and goes on from there, so the bytes sent stay within the image and
+// one chunk a cut. Then twelve boards, the three of each leg one after the other and the legs at
+// once, in at most 1.3 times the time of one leg's three: their transfers, and their whole
+// updates (rig/ota/board_update.hpp: check, push, reboot, the bootloader's swap, the self-test).
+// Over WiFi (rigfw/ota_fetch.hpp from rig/ota/image_server.hpp over loopback TCP), all twelve at
+// once in at most 1.3 times one board's. CI.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include "firmware/robot_boards.hpp"
 #include "rig/ota/board_update.hpp"
 #include "rig/ota/bus_push.hpp"
+#include "rig/ota/image_server.hpp"
 #include "rig/ota/image_file.hpp"
 #include "rigfw/boot_loader.hpp"
 #include "rigfw/ota_service.hpp"
@@ -308,7 +311,8 @@ namespace {
 // the boards of a leg one after the other, the legs at once, each leg's current board with one
 // request out at a time, a board found restarted greeted anew; unanswered in 30 ms: lost. Returns
 // the emulated time from the first request to the last board's end.
-std::uint32_t update_all(Robot& r, Host& h, const std::vector<std::vector<std::pair<std::size_t, std::vector<std::uint8_t>>>>& legs) {
+std::uint32_t update_all(Robot& r, Host& h, const std::vector<std::vector<std::pair<std::size_t, std::vector<std::uint8_t>>>>& legs,
+                         const std::vector<rig::ota::UpdateOptions>& lane_options = {}) {
   struct Leg {
     std::size_t at = 0;
     std::optional<rig::ota::BoardUpdate> update;
@@ -339,7 +343,7 @@ std::uint32_t update_all(Robot& r, Host& h, const std::vector<std::vector<std::p
       rigfw::OtaHeader header;
       if (!s.update) {
         REQUIRE(rigfw::decode_ota_header(legs[l][s.at].second.data(), header) == rigfw::OtaHeaderStatus::ok);
-        s.update.emplace(legs[l][s.at].second, header, rig::ota::UpdateOptions{});
+        s.update.emplace(legs[l][s.at].second, header, lane_options.empty() ? rig::ota::UpdateOptions{} : lane_options[l]);
       }
       if (s.out) continue;
       s.out = s.update->next(at_us(r.now_us));
@@ -399,4 +403,47 @@ TEST_CASE("ota over the bus: twelve boards' whole updates, reboot and self-test 
   CHECK(t12 <= 1.3 * t3);
   MESSAGE("whole updates over the bus: one leg's 3 boards in " << t3 / 1000.0 << " ms, all 12 in " << t12 / 1000.0 << " ms ("
                                                                << double(t12) / t3 << " times) of emulated time");
+}
+
+TEST_CASE("ota over WiFi: twelve boards fetching from the image servers at once, in at most 1.3 times one board's update") {
+  // the boards fetch from ota-push's servers (one per image) over loopback TCP; the bus carries
+  // ota_fetch, the polls, the reboots and the status. One board alone is the reference: a spring
+  // joint (its self-test 1 s) and a hip/wheel board (2 s, at its 100 Hz), the slower of the two.
+  const auto wifi = [](const rig::ota::ImageServer& s) {
+    rig::ota::UpdateOptions o;
+    o.wifi = rig::ota::FetchFrom{{127, 0, 0, 1}, s.port(), s.path()};
+    return o;
+  };
+  Fleet one(1);
+  const auto hip_image = one.legs[0][0].second, joint_image = one.legs[0][1].second;
+  rig::ota::ImageServer hips(hip_image, "/hip.rigimg", {}), joints(joint_image, "/joint.rigimg", {});
+  const std::uint32_t t_joint = update_all(one.s.r, one.s.h, {{one.legs[0][1]}}, {wifi(joints)});
+  const std::uint32_t t_hip = update_all(one.s.r, one.s.h, {{one.legs[0][0]}}, {wifi(hips)});
+  const std::uint64_t joint_bytes = joints.body_bytes(), hip_bytes = hips.body_bytes();
+  // all twelve boards, each in a lane of its own
+  Fleet all(4);
+  std::vector<std::vector<std::pair<std::size_t, std::vector<std::uint8_t>>>> lanes;
+  std::vector<rig::ota::UpdateOptions> options;
+  for (const auto& leg : all.legs)
+    for (std::size_t j = 0; j < 3; ++j) {
+      lanes.push_back({leg[j]});
+      options.push_back(wifi(j == 0 ? hips : joints));
+    }
+  const std::uint32_t t12 = update_all(all.s.r, all.s.h, lanes, options);
+  for (int l = 0; l < 4; ++l) {
+    CAPTURE(l);
+    CHECK(all.s.r.leg[l]->hip.firmware == rigfw::OtaVersion{1, 1, 0});
+    CHECK(all.s.r.leg[l]->joint1.firmware == rigfw::OtaVersion{1, 1, 0});
+    CHECK(all.s.r.leg[l]->joint2.firmware == rigfw::OtaVersion{1, 1, 0});
+  }
+  const std::uint32_t t1 = std::max(t_joint, t_hip);
+  CHECK(t12 <= 1.3 * t1);
+  // every byte served once: no cuts on a clean link
+  CHECK(joint_bytes == joint_image.size());
+  CHECK(hip_bytes == hip_image.size());
+  CHECK(joints.body_bytes() == 9 * joint_image.size());
+  CHECK(hips.body_bytes() == 5 * hip_image.size());
+  MESSAGE("ota over WiFi: one spring joint's whole update in " << t_joint / 1000.0 << " ms, one hip board's in " << t_hip / 1000.0
+                                                               << " ms; all twelve boards at once in " << t12 / 1000.0 << " ms (" << double(t12) / t1
+                                                               << " times the slower one) of emulated time");
 }
