@@ -49,7 +49,7 @@ exit status: 0 ok (every board updated), 1 a board failed (the summary says whic
     app.add_option("--http-address", update.http_address, "--via wifi: the server's IPv4 address as the boards reach it (default: the listen address)")
         ->type_name("IP");
     app.add_flag("--no-confirm", update.no_confirm, "leave the new image on trial after its self-test, for ota-push confirm");
-    app.add_flag("--force", update.force, "allow a downgrade, or the running version again");
+    app.add_flag("--force", update.force, "allow a downgrade, or the running version again; rollback: to a kept image newer than the running one");
     app.add_flag("--resume", update.resume, "take up the journal's unfinished update");
     app.add_option("--journal", update.journal, "the run's journal (removed once every board is updated)")->type_name("FILE")->capture_default_str();
     app.add_option("--boot-wait", update.boot_wait_s, "seconds a board may take to come back after its reboot (the swap)")
@@ -91,7 +91,7 @@ exit status: 0 ok (every board updated), 1 a board failed (the summary says whic
     if (confirm->parsed()) return rig::ota::ota_push_confirm(link, streams);
     if (reboot->parsed()) return rig::ota::ota_push_reboot(link, update.boot_wait_s, streams);
     const bool progress = rig::cli::stderr_is_terminal() && !link.json;
-    if (rollback->parsed()) return rig::ota::ota_push_rollback({link, update.boot_wait_s, progress}, streams);
+    if (rollback->parsed()) return rig::ota::ota_push_rollback({link, update.boot_wait_s, progress, update.force}, streams);
     update.progress = progress;
     return rig::ota::ota_push_update(update, streams);
   });

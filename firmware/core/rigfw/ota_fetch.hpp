@@ -6,9 +6,11 @@
 // body into the secondary slot as it comes, and once the whole image is in, checks it and marks
 // it to test (the transfer's finish). A connection cut (closed, refused, or silent for
 // silence_ms) is counted and followed by a new one after retry_ms, asking from the board's
-// offset: nothing it has is asked for again. A response that is not the range asked for (a
-// status other than 206, or 200 for the whole image from offset 0; another Content-Range) fails
-// the fetch. The host follows it with ota_fetch_status (ota_fetch_state: OtaFetchReport).
+// offset: nothing it has is asked for again; max_failed_connects in a row that never got a
+// response fail it (no_server). A response that is not the range asked for (a status other than
+// 206, or 200 for the whole image from offset 0; another Content-Range) fails the fetch, and so
+// does the board going READY or RUNNING (busy: a flash write would stall its control loop).
+// The host follows it with ota_fetch_status (ota_fetch_state: OtaFetchReport).
 #include <stddef.h>
 #include <stdint.h>
 
@@ -45,7 +47,7 @@ inline bool get_fetch_request(const uint8_t* p, uint8_t len, OtaFetchRequest& r)
 
 enum class OtaFetchState : uint8_t { idle = 0, connecting = 1, fetching = 2, finished = 3, failed = 4 };
 
-//! What ota_fetch_status answers (ota_fetch_state, 14 bytes).
+//! What ota_fetch_status answers (ota_fetch_state, 18 bytes).
 struct OtaFetchReport {
   OtaFetchState state = OtaFetchState::idle;
   OtaStageStatus status = OtaStageStatus::ok; //!< the finish's, or what failed the fetch
@@ -74,6 +76,7 @@ class OtaFetch {
   static constexpr uint32_t range_bytes = 4096; //!< asked for at a time
   static constexpr uint32_t retry_ms = 100;     //!< after a cut, before the next connection
   static constexpr uint32_t silence_ms = 2000;  //!< nothing received this long: a cut
+  static constexpr uint16_t max_failed_connects = 50; //!< connections in a row with no response: no server
 
   //! A fetch of `r`: staging begins (the transfer's start, whose status this is); with the flag
   //! ota_fetch_resume, a transfer of an image of this size under way goes on from its offset
@@ -94,9 +97,12 @@ class OtaFetch {
     return s.status;
   }
 
-  //! One pass of the board's loop at `now_ms`: connect, ask, take the body, finish.
-  void poll(righal::TcpClient& net, OtaTransfer& t, righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, uint32_t now_ms) {
+  //! One pass of the board's loop at `now_ms`: connect, ask, take the body, finish; `active`:
+  //! the board is READY or RUNNING, which ends the fetch (busy).
+  void poll(righal::TcpClient& net, OtaTransfer& t, righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, uint32_t now_ms,
+            bool active) {
     if (report_.state != OtaFetchState::connecting && report_.state != OtaFetchState::fetching) return;
+    if (active) return fail(net, OtaStageStatus::busy);
     report_.next_offset = t.stager().next_offset();
     switch (step_) {
       case Step::pause:
@@ -129,6 +135,8 @@ class OtaFetch {
   void cut(righal::TcpClient& net, uint32_t now_ms) {
     net.close();
     ++report_.cuts;
+    if (!responded_ && ++failed_connects_ >= max_failed_connects) return fail(net, OtaStageStatus::no_server);
+    responded_ = false;
     mark(Step::pause, now_ms);
   }
   void fail(righal::TcpClient& net, OtaStageStatus why) {
@@ -183,6 +191,8 @@ class OtaFetch {
       return;
     }
     since_ms_ = now_ms;
+    responded_ = true;
+    failed_connects_ = 0;
     head_len_ = static_cast<uint16_t>(head_len_ + n);
     size_t end = 0;
     for (size_t k = 3; k < head_len_ && end == 0; ++k)
@@ -279,6 +289,8 @@ class OtaFetch {
   OtaFetchReport report_;
   Step step_ = Step::pause;
   bool connect_now_ = false;
+  bool responded_ = false;       // this connection has had a response's bytes
+  uint16_t failed_connects_ = 0; // connections in a row without any
   uint32_t since_ms_ = 0;
   uint32_t range_from_ = 0, range_to_ = 0, body_done_ = 0;
   char head_[512] = {};

@@ -102,10 +102,9 @@ class OtaSelfTest {
     return state_;
   }
 
-  //! The host's ota_confirm was written: a test running or waiting for it has passed (an explicit
-  //! confirm of a failed one leaves it failed, though the image stays).
+  //! The host's ota_confirm was written (the service takes it only after a pass).
   void confirmed_by_host() {
-    if (state_ == SelfTestState::running || state_ == SelfTestState::awaiting_confirm) state_ = SelfTestState::passed;
+    if (state_ == SelfTestState::awaiting_confirm) state_ = SelfTestState::passed;
   }
 
   [[nodiscard]] SelfTestState state() const { return state_; }

@@ -10,8 +10,9 @@
 //   ota_finish F    the image checked (size, board, SHA-256, signature when keys are configured,
 //                   no downgrade unless F bit 0) and marked to test at the next boot; F bit 1:
 //                   the host confirms it (the self-test's pass waits on trial for ota_confirm)
-//   ota_confirm     the image on trial confirmed;  ota_rollback: the previous image back at the
-//                   next boot
+//   ota_confirm     the image on trial confirmed, once its self-test has passed (not_tested
+//                   before, not_on_trial with none);  ota_rollback: the image the secondary slot
+//                   kept back at the next boot
 //   ota_reboot      acknowledged, then the board restarts: its bootloader carries the update on
 //   ota_fetch       staging begins, and the board fetches the image itself over WiFi by HTTP
 //                   ranges (rigfw/ota_fetch.hpp; not_supported on a board without);
@@ -76,13 +77,26 @@ inline size_t put_ota_progress(uint8_t* out, const OtaTransferReply& r) {
   return ota_progress_bytes;
 }
 
+//! The host's ota_confirm: only of an image on trial whose self-test has passed (awaiting the
+//! host's word, or passed and confirming itself); else not_on_trial or not_tested.
+inline OtaStageStatus host_confirm(OtaTransfer& ota, righal::Flash& flash) {
+  BootState s;
+  if (read_boot_state(flash, ota.stager().layout(), s) != righal::FlashResult::ok) return OtaStageStatus::flash_error;
+  if (s.phase != BootPhase::trial) return OtaStageStatus::not_on_trial;
+  const SelfTestState t = ota.self_test().state();
+  if (t != SelfTestState::awaiting_confirm && t != SelfTestState::passed) return OtaStageStatus::not_tested;
+  const OtaStageStatus r = ota.stager().confirm(flash);
+  if (r == OtaStageStatus::ok) ota.self_test().confirmed_by_host();
+  return r;
+}
+
 //! The OTA request `id` for a board of type `board` with its transfer, flash and verifier.
 inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard board, righal::ImageVerifier& verifier, MessageId id,
                              const uint8_t* payload, uint8_t len, bool repeat, uint8_t* reply) {
   if (id == MessageId::ota_status)
     return link_data(MessageId::ota_slots, static_cast<uint8_t>(put_ota_slots(reply, flash, ota.stager().layout(), ota.self_test())));
   if (id == MessageId::ota_reboot) {
-    ota.request_reboot();
+    if (!repeat) ota.request_reboot();
     return LinkAnswer{};
   }
   if (id == MessageId::ota_fetch_status) {
@@ -108,10 +122,7 @@ inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard bo
       case MessageId::ota_finish:
         r = ota.finish(flash, board, verifier, (payload[0] & ota_finish_force) != 0, (payload[0] & ota_finish_host_confirms) != 0);
         break;
-      case MessageId::ota_confirm:
-        r.status = ota.stager().confirm(flash);
-        if (r.status == OtaStageStatus::ok) ota.self_test().confirmed_by_host();
-        break;
+      case MessageId::ota_confirm: r.status = host_confirm(ota, flash); break;
       case MessageId::ota_rollback: r.status = ota.stager().request_rollback(flash, board, verifier, r.check); break;
       default: break;
     }

@@ -24,6 +24,8 @@ enum class OtaStageStatus : uint8_t {
   flash_error = 5,
   rejected = 6,     //!< finish() found the image invalid (its OtaCheck says why); nothing marked
   not_on_trial = 7, //!< confirm() with no image on trial
+  not_tested = 8,   //!< the host's confirm of an image whose self-test has not passed
+  no_server = 9,    //!< a fetch over WiFi reached no server (OtaFetch::max_failed_connects in a row)
 };
 
 //! The status's name, for messages ("unknown" for a number not in the list).
@@ -37,6 +39,8 @@ constexpr const char* ota_stage_status_name(OtaStageStatus s) {
     case OtaStageStatus::flash_error: return "flash_error";
     case OtaStageStatus::rejected: return "rejected";
     case OtaStageStatus::not_on_trial: return "not_on_trial";
+    case OtaStageStatus::not_tested: return "not_tested";
+    case OtaStageStatus::no_server: return "no_server";
   }
   return "unknown";
 }

@@ -123,8 +123,8 @@ struct EmulatedLegBoardCore {
     return true;
   }
   [[nodiscard]] bool sensors_answer() const { return !(self_test_fails && self_test_fails(firmware)); }
-  //! The fetch's pass of the board's loop (a WiFi update under way).
-  void poll_fetch() { fetch.poll(wifi, *ota, flash, board, verifier, clock.us / 1000u); }
+  //! The fetch's pass of the board's loop (a WiFi update under way), the board `active` or not.
+  void poll_fetch(bool active) { fetch.poll(wifi, *ota, flash, board, verifier, clock.us / 1000u, active); }
   //! True while a fetch over WiFi is under way.
   [[nodiscard]] bool fetching() const {
     return fetch.report().state == rigfw::OtaFetchState::connecting || fetch.report().state == rigfw::OtaFetchState::fetching;
@@ -187,7 +187,7 @@ struct EmulatedJointBoard : EmulatedLegBoardCore {
     if (ota->reboot_requested() && line.held.empty()) return boot(session_base_);
     port->poll(line, *link);
     if (app->tick(io)) (void)ota->self_test().step(app->telemetry(), ota->stager(), flash);
-    poll_fetch();
+    poll_fetch(rigfw::board_active(app->state()));
     note_stall(now_us);
     if (!stalled(now_us)) line.release();
   }
@@ -227,7 +227,7 @@ struct EmulatedHipBoard : EmulatedLegBoardCore {
     if (ota->reboot_requested() && line.held.empty()) return boot(session_base_);
     port->poll(line, *link);
     if (app->tick(io)) (void)ota->self_test().step(app->telemetry(), ota->stager(), flash);
-    poll_fetch();
+    poll_fetch(rigfw::board_active(app->state()));
     note_stall(now_us);
     if (!stalled(now_us)) line.release();
   }

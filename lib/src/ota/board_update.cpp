@@ -129,6 +129,10 @@ void BoardUpdate::answered(const bus::LinkReply& reply, Clock::time_point now) {
       fetched_.cuts = rigfw::detail::get_u16(q + 9);
       fetched_.body_bytes = rigfw::detail::get_u32(q + 11);
       not_before_ = now + options_.poll_every;
+      if (fetched_.next_offset != progress_offset_ || !progress_at_) {
+        progress_offset_ = fetched_.next_offset;
+        progress_at_ = now;
+      }
       if (fetched_.state == rigfw::OtaFetchState::finished) return go_reboot(Stage::trial);
       if (fetched_.state == rigfw::OtaFetchState::failed) {
         if (fetched_.check != rigfw::OtaCheck::ok) return fail(fmt::format("the board refused the image: {}", rigfw::ota_check_name(fetched_.check)));
@@ -136,6 +140,9 @@ void BoardUpdate::answered(const bus::LinkReply& reply, Clock::time_point now) {
                                 rigfw::ota_stage_status_name(fetched_.status), fetched_.http_status));
       }
       if (fetched_.state == rigfw::OtaFetchState::idle) return fail("the board is not fetching (it restarted?)");
+      if (now - *progress_at_ >= options_.boot_wait)
+        return fail(fmt::format("the board's fetch made no progress in {} s (at offset {}, {} connections cut); the board goes on trying until it restarts",
+                                options_.boot_wait.count(), fetched_.next_offset, fetched_.cuts));
       return;
     }
     case Stage::rollback: {
@@ -163,6 +170,9 @@ void BoardUpdate::after_status(const BoardSlots& s, Clock::time_point now) {
     before_ = running_ = s.primary;
     if (s.phase != BootPhase::idle) return fail(fmt::format("the board's update is {}: a rollback starts from idle", phase_name(s.phase)));
     if (!s.secondary) return fail("the board kept no previous image to roll back to");
+    if (s.primary && *s.primary < *s.secondary && !options_.force)
+      return fail(fmt::format("the image the board kept, {}, is newer than the running {} (a reverted update left it): --force tries it again",
+                              slot_text(s.secondary), slot_text(s.primary)));
     goal_ = s.secondary;
     stage_ = Stage::rollback;
     return;
@@ -197,6 +207,10 @@ void BoardUpdate::after_status(const BoardSlots& s, Clock::time_point now) {
   }
   running_ = s.primary;
   not_before_ = now + options_.poll_every;
+  // a board that answers yet never ends its test (or its revert) is given up at the wait's end
+  if (now >= boot_deadline_)
+    return fail(fmt::format("{} within {} s of the reboot (its journal says {}, its self-test {})", stage_ == Stage::revert ? "not reverted" : "no end of the self-test",
+                            options_.boot_wait.count(), phase_name(s.phase), rigfw::self_test_state_name(s.self_test)));
   const bool pending = s.phase && (*s.phase == BootPhase::test_pending || *s.phase == BootPhase::swapping || *s.phase == BootPhase::testing);
   if (stage_ == Stage::revert) {
     if (s.phase == BootPhase::idle) return fail(fmt::format("{}; reverted to {}", failure_, slot_text(s.primary)));
@@ -258,7 +272,8 @@ void BoardUpdate::lost(Clock::time_point now) {
       return;
     case Stage::fetch:
       not_before_ = now + options_.poll_every;
-      if (++unanswered_ >= status_attempts) fail("no answer to ota_fetch_status");
+      if (++unanswered_ >= status_attempts)
+        fail("no answer to ota_fetch_status; the board may go on fetching and stage the image (ota-push status shows it)");
       return;
     case Stage::reboot:
       // lost on the way, or the board restarted before its answer got out: its status says which

@@ -99,10 +99,11 @@ struct ImageServer::Impl {
                          status, reason, extra, length);
       // the cut: half the body, then the connection closed
       const std::size_t sent = cut ? length / 2 : length;
+      // counted as it is handed to the socket: a reader may have the bytes before the write's end
+      server.body_bytes += sent;
       std::vector<asio::const_buffer> out{asio::buffer(head), asio::buffer(server.image.data() + from, sent)};
-      asio::async_write(socket, out, [self = shared_from_this(), sent](boost::beast::error_code ec, std::size_t) {
+      asio::async_write(socket, out, [self = shared_from_this()](boost::beast::error_code ec, std::size_t) {
         if (ec) return;
-        self->server.body_bytes += sent;
         if (self->cut || !self->request.keep_alive()) {
           boost::beast::error_code ignored;
           self->socket.shutdown(tcp::socket::shutdown_both, ignored);
@@ -116,9 +117,13 @@ struct ImageServer::Impl {
 
   void accept() {
     acceptor.async_accept([this](boost::beast::error_code ec, tcp::socket s) {
-      if (ec) return;
+      // the server closing ends it; any other error (an aborted connection, no descriptor) only
+      // that one connection
+      if (ec == asio::error::operation_aborted || !acceptor.is_open()) return;
+      if (ec) return accept();
       ++connections;
-      s.set_option(tcp::no_delay(true));
+      boost::beast::error_code ignored;
+      s.set_option(tcp::no_delay(true), ignored);
       std::make_shared<Connection>(*this, std::move(s))->read();
       accept();
     });

@@ -131,7 +131,9 @@ int ota_push_confirm(const RobotLink& o, const io::Streams& streams) {
                    ? "refused: the board is running (bus-send estop first)"
                    : why_not(got[k]);
     else if (p.status == rigfw::OtaStageStatus::ok) result = "confirmed";
-    else result = fmt::format("not confirmed: {}", p.status == rigfw::OtaStageStatus::not_on_trial ? "no image on trial" : rigfw::ota_stage_status_name(p.status));
+    else if (p.status == rigfw::OtaStageStatus::not_on_trial) result = "not confirmed: no image on trial";
+    else if (p.status == rigfw::OtaStageStatus::not_tested) result = "not confirmed: its self-test has not passed (ota-push status; a reboot reverts it)";
+    else result = fmt::format("not confirmed: {}", rigfw::ota_stage_status_name(p.status));
     const bool ok = result == "confirmed";
     if (!ok) {
       ++failed;

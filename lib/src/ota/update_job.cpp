@@ -189,7 +189,9 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
     ImageServerOptions so;
     so.listen = http->listen;
     so.port = http->port;
-    server = std::make_unique<ImageServer>(image, "/" + std::filesystem::path(image_path).filename().string(), so);
+    // the path from the header (the file's name may hold anything a request line cannot)
+    const std::string path = fmt::format("/{}-{}.rigimg", board_name(checked.header.board), version_text(checked.header.version));
+    server = std::make_unique<ImageServer>(image, path, so);
     u.wifi = FetchFrom{http->told, server->port(), server->path()};
   }
   u.force = o.resume ? journal.force : o.force;
@@ -224,6 +226,7 @@ int ota_push_rollback(const RollbackOptions& o, const io::Streams& streams) {
   const std::vector<bus::BoardTarget> targets = leg_board_targets(o.link.targets);
   UpdateOptions u;
   u.boot_wait = std::chrono::duration<double>(o.boot_wait_s);
+  u.force = o.force;
   std::vector<BoardJob> jobs;
   for (const auto& t : targets) jobs.push_back({t, BoardUpdate(u)});
   const auto transport = open_robot(o.link);

@@ -258,7 +258,7 @@ UpdateClock::time_point at_us(std::uint32_t us) { return UpdateClock::time_point
 std::uint32_t update_board(Host& h, std::size_t end, rig::ota::BoardUpdate& u) {
   const std::uint32_t start = h.r.now_us;
   while (!u.ended()) {
-    REQUIRE_MESSAGE(h.r.now_us - start < 120'000'000u, rig::ota::BoardUpdate::stage_name(u.stage()) << " at " << u.offset() << " sent " << u.bytes_sent() << " " << h.r.leg[1]->joint2.ota->stager().next_offset() << " " << h.r.leg[1]->joint2.ota->stager().receiving() << " states " << int(h.r.leg[1]->joint1.app->state()) << int(h.r.leg[1]->joint2.app->state()) << int(h.r.leg[1]->hip.app->state()));
+    REQUIRE_MESSAGE(h.r.now_us - start < 120'000'000u, rig::ota::BoardUpdate::stage_name(u.stage()) << " at offset " << u.offset());
     const auto q = u.next(at_us(h.r.now_us));
     if (!q) {
       h.r.run_for(10'000);
@@ -271,9 +271,7 @@ std::uint32_t update_board(Host& h, std::size_t end, rig::ota::BoardUpdate& u) {
     auto got = h.ask(end, q->id, q->payload);
     if (got.first == LinkResult::not_executed && h.greet(end) == LinkResult::greeted) got = h.ask(end, q->id, q->payload);
     if (got.first == LinkResult::done) {
-      u.answered({q->id == MessageId::ota_reboot ? MessageId::ack : h.payload.size() == rigfw::ota_slots_bytes ? MessageId::ota_slots : MessageId::ota_progress,
-                  h.payload},
-                 at_us(h.r.now_us));
+      u.answered({h.last_id, h.last_id == MessageId::ack ? std::vector<std::uint8_t>{} : h.payload}, at_us(h.r.now_us));
     } else if (got.first == LinkResult::refused) {
       u.refused(h.last_fault, 0);
     } else {

@@ -77,6 +77,7 @@ struct Host {
   Robot& r;
   std::vector<rigfw::LinkRequester> ends;
   std::vector<std::uint8_t> payload; // the last data reply's
+  MessageId last_id = MessageId::ack; // and its id (ack for an ACK)
   rigfw::Fault last_fault = rigfw::Fault::none; // the last NACK's
   rigfw::FrameDecoder d;
   bool lose_next_request = false; // the next request never reaches the main board
@@ -106,6 +107,7 @@ struct Host {
           if (k == end && resp.result != LinkResult::none) {
             last = resp.result;
             last_fault = resp.fault;
+            last_id = resp.id;
             if (resp.payload != nullptr) payload.assign(resp.payload, resp.payload + resp.len);
           }
         }

@@ -39,7 +39,7 @@ std::pair<rigfw::OtaFetchReport, double> fetch(ota_test::Board& b, const rig::ot
   std::uint64_t stall_seen = b.flash.stalled_us;
   while (f.report().state == rigfw::OtaFetchState::connecting || f.report().state == rigfw::OtaFetchState::fetching) {
     REQUIRE(clock.us < 600'000'000u);
-    f.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms());
+    f.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms(), false);
     // the CPU stalls while the flash works
     clock.us += 100 + static_cast<std::uint32_t>(b.flash.stalled_us - stall_seen);
     stall_seen = b.flash.stalled_us;
@@ -100,7 +100,7 @@ TEST_CASE("ota fetch: a wrong path, or a server that is not there, fails or keep
   r.path_len = 13;
   REQUIRE(f.start(r, ota, b.flash) == rigfw::OtaStageStatus::ok);
   for (int k = 0; k < 1000 && f.report().state != rigfw::OtaFetchState::failed; ++k, clock.us += 1000)
-    f.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms());
+    f.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms(), false);
   CHECK(f.report().state == rigfw::OtaFetchState::failed);
   CHECK(f.report().http_status == 404);
   CHECK(b.phase() == rigfw::BootPhase::idle);
@@ -109,8 +109,35 @@ TEST_CASE("ota fetch: a wrong path, or a server that is not there, fails or keep
   auto nobody = request_for(server, image.size());
   nobody.port = 1; // nothing listens there
   REQUIRE(g.start(nobody, ota, b.flash) == rigfw::OtaStageStatus::ok);
-  for (int k = 0; k < 1000; ++k, clock.us += 1000) g.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms());
+  for (int k = 0; k < 1000; ++k, clock.us += 1000) g.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms(), false);
   CHECK(g.report().state == rigfw::OtaFetchState::connecting);
   CHECK(g.report().cuts >= 9);
+  // ... until 50 in a row have failed: no server
+  for (int k = 0; k < 10000 && g.report().state == rigfw::OtaFetchState::connecting; ++k, clock.us += 1000)
+    g.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms(), false);
+  CHECK(g.report().state == rigfw::OtaFetchState::failed);
+  CHECK(g.report().status == rigfw::OtaStageStatus::no_server);
+  CHECK(g.report().cuts == rigfw::OtaFetch::max_failed_connects);
+  CHECK(b.phase() == rigfw::BootPhase::idle);
+}
+
+TEST_CASE("ota fetch: a board that goes READY or RUNNING ends its fetch (busy), writing no more flash") {
+  const auto image = ota_test::image_of(23000, {1, 4, 0}, 10);
+  ota_test::Board b(ota_test::image_of(5000, {1, 3, 0}, 1));
+  rig::ota::ImageServer server(image, "/i.rigimg", {});
+  Clock clock;
+  righost::HostTcpClient wifi(clock);
+  rigfw::OtaTransfer ota(b.layout);
+  rigfw::OtaFetch f;
+  REQUIRE(f.start(request_for(server, image.size()), ota, b.flash) == rigfw::OtaStageStatus::ok);
+  for (int k = 0; k < 100000 && ota.stager().next_offset() < 5000; ++k, clock.us += 100)
+    f.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms(), false);
+  REQUIRE(ota.stager().next_offset() >= 5000);
+  const std::uint64_t writes = b.flash.writes;
+  f.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms(), true);
+  CHECK(f.report().state == rigfw::OtaFetchState::failed);
+  CHECK(f.report().status == rigfw::OtaStageStatus::busy);
+  for (int k = 0; k < 100; ++k, clock.us += 1000) f.poll(wifi, ota, b.flash, rigfw::OtaBoard::joint, b.verifier, clock.now_ms(), false);
+  CHECK(b.flash.writes == writes);
   CHECK(b.phase() == rigfw::BootPhase::idle);
 }

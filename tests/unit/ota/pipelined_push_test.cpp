@@ -1,8 +1,12 @@
 // The pipelined chunk push (rig/ota/pipelined_push.hpp) against a board's transfer
-// (rigfw/ota_service.hpp over the emulated flash), frames delivered in order, some lost: a lost
-// chunk is found by the next question and sent again from the board's offset; a lost answer is
-// asked again; a lost finish's answer is asked about. The image staged each time verifies. CI.
+// (rigfw/ota_service.hpp over the emulated flash), frames delivered in order over a link that
+// holds three, so chunks go on while a question is out; some lost: a lost chunk is found by the
+// next question and sent again from the board's offset; a lost answer is asked again; a lost
+// finish's answer is asked about. The image staged each time verifies. CI.
 #include "ota_board.hpp"
+
+#include <algorithm>
+#include <deque>
 
 #include "rig/ota/pipelined_push.hpp"
 #include "rigfw/ota_service.hpp"
@@ -14,23 +18,33 @@ struct Losses {
   std::set<int> answers; // the questions (by count) whose answer never reaches the host
 };
 
-// the push to a fresh board; the image bytes it sent
-std::uint64_t push_through(const std::vector<uint8_t>& image, const Losses& losses) {
+// the push to a fresh board over a link that holds `in_flight` frames (the oldest reaches the
+// board when it is full, or when the push has nothing to send): questions stay out while chunks
+// follow them. The image bytes it sent.
+std::uint64_t push_through(const std::vector<uint8_t>& image, const Losses& losses, std::size_t in_flight = 3) {
   ota_test::Board b(ota_test::image_of(5000, {1, 0, 0}, 1));
   rigfw::OtaTransfer ota(b.layout);
   rig::ota::PipelinedPush push(image, 232, {false, 4, 8, 5});
   int chunks = 0, questions = 0;
+  bool waited = false; // a chunk went while a question was out
+  std::deque<rig::ota::PipelinedPush::Send> link;
   std::uint8_t reply[rigfw::max_payload_bytes];
   for (int guard = 0; !push.done() && !push.failed(); ++guard) {
-    REQUIRE(guard < 10000);
-    const auto s = push.next();
-    REQUIRE(s.has_value()); // in this exchange every question is answered (or lost) at once
-    const auto& q = s->request;
-    const bool lost = s->answered ? false : losses.chunks.count(chunks++) > 0;
-    if (lost) continue;
+    REQUIRE(guard < 20000);
+    auto s = link.size() < in_flight ? push.next() : std::nullopt;
+    if (s) {
+      if (!s->answered && std::any_of(link.begin(), link.end(), [](const auto& f) { return f.answered; })) waited = true;
+      link.push_back(std::move(*s));
+      continue;
+    }
+    REQUIRE_FALSE(link.empty());
+    const rig::ota::PipelinedPush::Send f = std::move(link.front());
+    link.pop_front();
+    const auto& q = f.request;
+    if (!f.answered && losses.chunks.count(chunks++) > 0) continue;
     const rigfw::LinkAnswer a = rigfw::answer_ota(ota, b.flash, rigfw::OtaBoard::joint, b.verifier, q.id, q.payload.data(),
                                                   static_cast<uint8_t>(q.payload.size()), false, reply);
-    if (!s->answered) continue;
+    if (!f.answered) continue;
     if (losses.answers.count(questions++) > 0) {
       push.lost();
       continue;
@@ -40,6 +54,7 @@ std::uint64_t push_through(const std::vector<uint8_t>& image, const Losses& loss
     push.answered(p);
   }
   CHECK_MESSAGE(push.done(), push.error());
+  if (in_flight > 1) CHECK(waited);
   const rigfw::BootResult r = rigfw::boot(b.flash, b.layout, rigfw::OtaBoard::joint, b.verifier);
   CHECK(r.outcome == rigfw::BootOutcome::run_trial);
   CHECK(b.primary_holds(image));

@@ -40,6 +40,7 @@ struct FetchFrom {
 struct UpdateOptions {
   bool force = false;        //!< a downgrade (or the same version again) allowed
   bool no_confirm = false;   //!< the new image left on trial after its self-test, for ota-push confirm
+                             //!< (force: also a rollback to a kept image newer than the running one)
   bool resume = false;       //!< a transfer under way on the board goes on from its offset
   std::uint32_t chunk_bytes = 232;
   std::chrono::milliseconds poll_every{100}; //!< between status requests while the board boots
@@ -96,6 +97,8 @@ class BoardUpdate {
   Result result_ = Result::none;
   std::optional<BusPush> push_;
   rigfw::OtaFetchReport fetched_; // over WiFi: the board's last word on its fetch
+  std::uint32_t progress_offset_ = 0;             // over WiFi: the offset last seen to move
+  std::optional<Clock::time_point> progress_at_;  // and when
   std::optional<rigfw::OtaVersion> before_, running_;
   std::optional<Clock::time_point> not_before_; // the next status poll
   Clock::time_point boot_deadline_;

@@ -66,6 +66,7 @@ struct RollbackOptions {
   RobotLink link;
   double boot_wait_s = 60;
   bool progress = false;
+  bool force = false; //!< also to a kept image newer than the running one (a reverted update's)
 };
 //! Rolls each target back to the image its secondary slot kept (on trial at a reboot, confirmed
 //! by its self-test); 0, or 1 when one failed.

@@ -6,8 +6,10 @@
 // so a query's answer covers every chunk sent before it: an offset short of those is chunks lost,
 // and the push goes back to the board's offset (the board's word, never a guess). No more than
 // `ahead_chunks` go past the last offset the board named. start -> chunks -> finish; it fails on
-// a status that is not ok and after `attempts` unanswered questions in a row. The stop-and-wait
-// push through the main board is rig/ota/bus_push.hpp.
+// a status that is not ok and after `attempts` unanswered questions in a row. A finish whose
+// answer was lost is taken as done when the board has stopped receiving at the image's end
+// (as rig/ota/bus_push.hpp does): whether it marked the image to test, ota_status or the next
+// boot tells. The stop-and-wait push through the main board is rig/ota/bus_push.hpp.
 #include <cstdint>
 #include <optional>
 #include <span>

@@ -11,7 +11,7 @@ namespace rig::ota {
 
 struct JournalTarget {
   std::string name;             //!< the board, "leg1.joint2"
-  std::string stage = "pending"; //!< pending, sending, rebooting, self-test, reverting, done, failed
+  std::string stage = "pending"; //!< pending, checking, sending, fetching, rebooting, self-test, reverting, done, failed
 };
 
 struct UpdateJournal {
