@@ -1,7 +1,8 @@
 # cmake -P script behind the firmware.joint.ota-image test (firmware/CMakeLists.txt): the joint app
 # built for the Nano 33 IoT's Cortex-M0+ and linked for the primary OTA slot (joint_slot.ld,
 # vector_table.cpp), its flash use checked against the slot and its RAM use against the SAMD21's
-# 32 KiB, then the raw binary packed by ota-push into the image an update carries, and inspected.
+# 32 KiB, then the raw binary packed by ota-push into the image an update carries, and inspected;
+# then installed on the emulated robot over the bus and over WiFi (push_check.sh).
 # Inputs: GXX, NM, OBJCOPY, OTA_PUSH, FIRMWARE_DIR, GENERATED_DIR (the generated headers), OUT_DIR.
 file(MAKE_DIRECTORY ${OUT_DIR})
 set(here ${FIRMWARE_DIR}/joint/ota)
@@ -71,7 +72,10 @@ string(FIND "${run_output}" "payload bytes   ${bin_bytes}\n" at)
 if(at EQUAL -1)
   message(FATAL_ERROR "ota-push inspect does not report the binary's ${bin_bytes} bytes:\n${run_output}")
 endif()
+# the real image over the air on the emulated robot, both ways
+get_filename_component(bin_dir ${OTA_PUSH} DIRECTORY)
+run(bash ${here}/push_check.sh ${bin_dir} ${OUT_DIR})
 math(EXPR flash_pct "100 * ${flash_bytes} / ${slot_payload_bytes}")
 math(EXPR ram_pct "100 * ${ram_bytes} / 32768")
 message(STATUS "joint app for the OTA slot: ${flash_bytes} bytes of flash (${flash_pct} % of the slot's ${slot_payload_bytes}), "
-  "${ram_bytes} bytes of RAM with the stack (${ram_pct} % of 32768); image joint-1.0.0.rigimg packed and inspected")
+  "${ram_bytes} bytes of RAM with the stack (${ram_pct} % of 32768); image joint-1.0.0.rigimg packed and inspected; as 1.1.0 installed on the emulated robot over the bus and over WiFi")
