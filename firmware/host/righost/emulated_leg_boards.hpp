@@ -137,6 +137,21 @@ struct EmulatedLegBoardCore {
     seen_stall_us_ = flash.stalled_us;
     if (d > 0) busy_until_us_ = now_us + static_cast<std::uint32_t>(d);
   }
+  //! A board's main loop at clock reading `now_us`, as every leg board runs it: nothing while the
+  //! flash stalls it; the answer it held, out; a reboot asked for once that is out; the bus line;
+  //! the app and its self-test; the fetch over WiFi; the flash's new stall, from now on.
+  template <class Board>
+  static void main_loop(Board& b, std::uint32_t now_us, std::uint16_t session) {
+    if (!b.app || b.stalled(now_us)) return;
+    b.clock.us = now_us;
+    b.line.release();
+    if (b.ota->reboot_requested() && b.line.held.empty()) return b.boot(session);
+    b.port->poll(b.line, *b.link);
+    if (b.app->tick(b.io)) (void)b.ota->self_test().step(b.app->telemetry(), b.ota->stager(), b.flash);
+    b.poll_fetch(rigfw::board_active(b.app->state()));
+    b.note_stall(now_us);
+    if (!b.stalled(now_us)) b.line.release();
+  }
   //! A session for this boot's link: never 0, and another at each boot.
   [[nodiscard]] std::uint16_t session(std::uint16_t base) const {
     const auto s = static_cast<std::uint16_t>(base + 0x1000u * boots);
@@ -179,18 +194,8 @@ struct EmulatedJointBoard : EmulatedLegBoardCore {
     link.emplace(*app, io, params, flash, *ota, verifier, firmware);
     port.emplace(joint::link_address(params), this->session(session));
   }
-  //! Its main loop at clock reading `now_us`: the bus line, then the app and its self-test.
-  void run(std::uint32_t now_us) {
-    if (!app || stalled(now_us)) return;
-    clock.us = now_us;
-    line.release();
-    if (ota->reboot_requested() && line.held.empty()) return boot(session_base_);
-    port->poll(line, *link);
-    if (app->tick(io)) (void)ota->self_test().step(app->telemetry(), ota->stager(), flash);
-    poll_fetch(rigfw::board_active(app->state()));
-    note_stall(now_us);
-    if (!stalled(now_us)) line.release();
-  }
+  //! Its main loop at clock reading `now_us` (EmulatedLegBoardCore::main_loop).
+  void run(std::uint32_t now_us) { main_loop(*this, now_us, session_base_); }
   [[nodiscard]] bool motor_on() const { return host.motor.enable; }
 
  private:
@@ -220,17 +225,7 @@ struct EmulatedHipBoard : EmulatedLegBoardCore {
     link.emplace(*app, io, params, flash, *ota, verifier, firmware);
     port.emplace(hip::link_address(params), this->session(session));
   }
-  void run(std::uint32_t now_us) {
-    if (!app || stalled(now_us)) return;
-    clock.us = now_us;
-    line.release();
-    if (ota->reboot_requested() && line.held.empty()) return boot(session_base_);
-    port->poll(line, *link);
-    if (app->tick(io)) (void)ota->self_test().step(app->telemetry(), ota->stager(), flash);
-    poll_fetch(rigfw::board_active(app->state()));
-    note_stall(now_us);
-    if (!stalled(now_us)) line.release();
-  }
+  void run(std::uint32_t now_us) { main_loop(*this, now_us, session_base_); }
   [[nodiscard]] bool motor_on() const { return host.hip_motor.enable || host.wheel_motor.enable; }
 
  private:
