@@ -155,7 +155,7 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
       return 0;
     }
   } else {
-    if (image_path.empty()) fail_usage("--image IMAGE is required (or a subcommand: pack, inspect, keygen, status, confirm, rollback)");
+    if (image_path.empty()) fail_usage("--image IMAGE is required (or a subcommand: status, confirm, reboot, rollback, pack, inspect, keygen)");
     if (patterns.empty()) fail_usage("name the boards to update: 'leg*.joint*', leg1.joint2, ...");
     if (std::filesystem::exists(o.journal)) {
       const UpdateJournal old = read_journal(o.journal);
@@ -180,7 +180,6 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
     journal = UpdateJournal{image_path, digest, version_text(checked.header.version), o.via, o.force, o.no_confirm, {}};
     for (const auto& t : targets) journal.targets.push_back({t.name, "pending"});
   }
-  write_journal(o.journal, journal);
 
   // over WiFi the boards fetch the image from our server, on a thread of its own from now on
   std::unique_ptr<ImageServer> server;
@@ -206,7 +205,9 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
     jobs.push_back({t, BoardUpdate(image, checked.header, each)});
   }
 
+  // the port, then the journal: a run that cannot reach the robot leaves none behind
   const auto transport = open_robot(o.link);
+  write_journal(o.journal, journal);
   bus::LinkGroup group(*transport, link_options(o.link));
   ProgressView view(streams.err, o.progress);
   drive_jobs(group, jobs, view, [&](const BoardJob& j) {
