@@ -32,18 +32,18 @@ exit status: 0 ok (every board updated), 1 a board failed (the summary says whic
     rig::ota::RobotLink& link = update.link;
     app.add_option("targets", link.targets, "the boards: leg<l>.joint<j> or a pattern ('leg*.joint*'; joint0 is the hip/wheel board)")
         ->type_name("BOARD...");
-    app.add_option("-p,--port", link.port, "the main board's port: a path, tcp:HOST:PORT, VID:PID[:SERIAL] or auto")->capture_default_str();
-    app.add_option("--baud", link.serial.baud, "a tty's baud rate (8N1)")->check(rig::cli::integer_between(50, 4000000))->capture_default_str();
+    app.add_option("-p,--port", link.port, "the main board's port: a path, tcp:HOST:PORT, VID:PID[:SERIAL] or auto")->type_name("PORT")->capture_default_str();
+    app.add_option("--baud", link.serial.baud, "a tty's baud rate (8N1)")->check(rig::cli::integer_between(50, 4000000))->type_name("N")->capture_default_str();
     app.add_option("--timeout", link.timeout_s, "seconds an attempt waits for its answer")
-        ->check(rig::cli::number_between(0.001, 60))->capture_default_str();
-    app.add_option("--attempts", link.attempts, "attempts per request")->check(rig::cli::integer_between(1, 100))->capture_default_str();
+        ->check(rig::cli::number_between(0.001, 60))->type_name("S")->capture_default_str();
+    app.add_option("--attempts", link.attempts, "attempts per request")->check(rig::cli::integer_between(1, 100))->type_name("N")->capture_default_str();
     app.add_option("--wait-port", link.wait_port_s, "wait up to S seconds for the port to appear")
-        ->check(rig::cli::number_between(0, 3600))->capture_default_str();
+        ->check(rig::cli::number_between(0, 3600))->type_name("S")->capture_default_str();
     app.add_flag("--json", link.json, "the report as JSON (rig.ota-push/1, rig.ota-status/1, rig.ota-confirm/1)");
     app.add_option("--image", update.image, "the image to install (ota-push pack)")->type_name("IMAGE");
     app.add_option("--key", update.key, "require the image's signature by this public key")->type_name("KEY.pub");
     app.add_option("--via", update.via, "the transport: bus (chunks through the main board, one board of a leg at a time) or wifi (every board fetches from our HTTP server at once)")
-        ->check(rig::cli::one_of({"bus", "wifi"}))->capture_default_str();
+        ->check(rig::cli::one_of({"bus", "wifi"}))->type_name("bus|wifi")->capture_default_str();
     app.add_option("--http-listen", update.http_listen, "--via wifi: where the image server listens, ADDR[:PORT] (port 0: any free one)")
         ->type_name("ADDR[:PORT]")->capture_default_str();
     app.add_option("--http-address", update.http_address, "--via wifi: the server's IPv4 address as the boards reach it (default: the listen address)")
@@ -52,8 +52,8 @@ exit status: 0 ok (every board updated), 1 a board failed (the summary says whic
     app.add_flag("--force", update.force, "allow a downgrade, or the running version again; rollback: to a kept image newer than the running one");
     app.add_flag("--resume", update.resume, "take up the journal's unfinished update");
     app.add_option("--journal", update.journal, "the run's journal (removed once every board is updated)")->type_name("FILE")->capture_default_str();
-    app.add_option("--boot-wait", update.boot_wait_s, "seconds a board may take to come back after its reboot (the swap)")
-        ->check(rig::cli::number_between(0.1, 3600))->capture_default_str();
+    app.add_option("--boot-wait", update.boot_wait_s, "seconds a board may take to come back after its reboot (the swap), and to end its self-test")
+        ->check(rig::cli::number_between(0.1, 3600))->type_name("S")->capture_default_str();
 
     auto* status = app.add_subcommand("status", "each board's boot phase, running and secondary versions, and self-test");
     status->add_option("targets", link.targets, "the boards")->required()->type_name("BOARD...");
