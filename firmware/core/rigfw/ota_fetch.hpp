@@ -89,6 +89,8 @@ class OtaFetch {
     report_ = OtaFetchReport{};
     report_.cuts = cuts;
     report_.body_bytes = body;
+    responded_ = false;
+    failed_connects_ = 0;
     if (s.status != OtaStageStatus::ok) return s.status;
     request_ = r;
     report_.state = OtaFetchState::connecting;

@@ -20,8 +20,8 @@
 //   ota_status      ota_slots: the update's phase (on trial, reverting, ...), both slots'
 //                   versions, read from the flash, and this boot's self-test (what ota-push
 //                   status lists)
-// A repeat of start, finish, confirm, rollback or reboot is answered with where things are, not
-// done again; a repeated chunk is harmless (the board already has its bytes). Whether the board may
+// A repeat is not done again: of start, answered with where the transfer is; of finish, confirm,
+// rollback or fetch, with what the first one was answered; of reboot, with its ACK; a repeated chunk is harmless (the board already has its bytes). Whether the board may
 // update now (it stalls the CPU for every flash row) is the board's to decide before it calls.
 #include <stddef.h>
 #include <stdint.h>
@@ -108,12 +108,20 @@ inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard bo
     if (ota.fetch() == nullptr) return link_refusal(Fault::not_supported, 0); // a board without WiFi
     if (!get_fetch_request(payload, len, f)) return link_refusal(Fault::bad_payload, 0);
     OtaTransferReply r = ota.query();
-    if (!repeat) r.status = ota.fetch()->start(f, ota, flash);
-    r.next_offset = ota.stager().next_offset();
+    if (repeat && ota.answered_last(static_cast<uint8_t>(id))) {
+      r = ota.last_reply();
+    } else if (!repeat) {
+      r.status = ota.fetch()->start(f, ota, flash);
+      r.next_offset = ota.stager().next_offset();
+      ota.remember(static_cast<uint8_t>(id), r);
+    }
     return link_data(MessageId::ota_progress, static_cast<uint8_t>(put_ota_progress(reply, r)));
   }
   OtaTransferReply r = ota.query();
-  if (!repeat || id == MessageId::ota_chunk) {
+  const bool remembered = id == MessageId::ota_finish || id == MessageId::ota_confirm || id == MessageId::ota_rollback;
+  if (repeat && remembered && ota.answered_last(static_cast<uint8_t>(id))) {
+    r = ota.last_reply();
+  } else if (!repeat || id == MessageId::ota_chunk) {
     switch (id) {
       case MessageId::ota_start: r = ota.start(flash, detail::get_u32(payload)); break;
       case MessageId::ota_chunk:
@@ -126,6 +134,7 @@ inline LinkAnswer answer_ota(OtaTransfer& ota, righal::Flash& flash, OtaBoard bo
       case MessageId::ota_rollback: r.status = ota.stager().request_rollback(flash, board, verifier, r.check); break;
       default: break;
     }
+    if (remembered) ota.remember(static_cast<uint8_t>(id), r);
   }
   return link_data(MessageId::ota_progress, static_cast<uint8_t>(put_ota_progress(reply, r)));
 }

@@ -62,6 +62,14 @@ class OtaTransfer {
   //! ota_reboot was answered: the board restarts (its bootloader runs) once the answer is out.
   [[nodiscard]] bool reboot_requested() const { return reboot_requested_; }
   void request_reboot() { reboot_requested_ = true; }
+  //! The answer the service gave the last finish, confirm, rollback or fetch, for a repeat of it
+  //! (the same request again after its answer was lost): answered as the first time.
+  void remember(uint8_t id, const OtaTransferReply& r) {
+    last_id_ = id;
+    last_reply_ = r;
+  }
+  [[nodiscard]] bool answered_last(uint8_t id) const { return last_id_ == id; }
+  [[nodiscard]] const OtaTransferReply& last_reply() const { return last_reply_; }
   //! The board's fetch over WiFi, when it has one (it polls it in its loop; ota_fetch starts it).
   void attach_fetch(OtaFetch* fetch) { fetch_ = fetch; }
   [[nodiscard]] OtaFetch* fetch() const { return fetch_; }
@@ -78,6 +86,8 @@ class OtaTransfer {
   OtaSelfTest self_test_;
   bool reboot_requested_ = false;
   OtaFetch* fetch_ = nullptr;
+  uint8_t last_id_ = 0;
+  OtaTransferReply last_reply_;
 };
 
 } // namespace rigfw

@@ -12,6 +12,7 @@ export PATH=$bin:$PATH
 "$bin/sim-run" wheel-leg --serve robot --pace none --idle-exit 10 -o served.csv 2> serve.log &
 robot=$!
 trap 'kill $robot 2> /dev/null; wait $robot 2> /dev/null' EXIT
+trap 'echo "push_check.sh: failed; what ota-push and the robot said:" >&2; cat bus.txt wifi.txt serve.log >&2 2> /dev/null' ERR
 "$bin/bus-send" -p robot --wait-port 10 estop > /dev/null
 rm -f ota-push.journal
 "$bin/ota-push" -p robot --image joint-1.1.0.rigimg leg1.joint2 > bus.txt

@@ -171,7 +171,7 @@ void BoardUpdate::after_status(const BoardSlots& s, Clock::time_point now) {
     if (s.phase != BootPhase::idle) return fail(fmt::format("the board's update is {}: a rollback starts from idle", phase_name(s.phase)));
     if (!s.secondary) return fail("the board kept no previous image to roll back to");
     if (s.primary && *s.primary < *s.secondary && !options_.force)
-      return fail(fmt::format("the image the board kept, {}, is newer than the running {} (a reverted update left it): --force tries it again",
+      return fail(fmt::format("the image the board kept, {}, is newer than the running {} (as a reverted update leaves it): --force rolls forward to it",
                               slot_text(s.secondary), slot_text(s.primary)));
     goal_ = s.secondary;
     stage_ = Stage::rollback;
@@ -207,14 +207,17 @@ void BoardUpdate::after_status(const BoardSlots& s, Clock::time_point now) {
   }
   running_ = s.primary;
   not_before_ = now + options_.poll_every;
-  // a board that answers yet never ends its test (or its revert) is given up at the wait's end
-  if (now >= boot_deadline_)
+  // a board that answers yet never ends its test (or its revert) is given up at the wait's end,
+  // once the answer has shown it did not end
+  const auto overdue = [&] {
     return fail(fmt::format("{} within {} s of the reboot (its journal says {}, its self-test {})", stage_ == Stage::revert ? "not reverted" : "no end of the self-test",
                             options_.boot_wait.count(), phase_name(s.phase), rigfw::self_test_state_name(s.self_test)));
+  };
   const bool pending = s.phase && (*s.phase == BootPhase::test_pending || *s.phase == BootPhase::swapping || *s.phase == BootPhase::testing);
   if (stage_ == Stage::revert) {
     if (s.phase == BootPhase::idle) return fail(fmt::format("{}; reverted to {}", failure_, slot_text(s.primary)));
     if (s.phase == BootPhase::trial && reboots_ < max_reboots) return go_reboot(Stage::revert);
+    if (now >= boot_deadline_) return overdue();
     return;
   }
   // the trial: what the new boot says
@@ -225,14 +228,14 @@ void BoardUpdate::after_status(const BoardSlots& s, Clock::time_point now) {
   }
   if (s.phase == BootPhase::trial && is_new) {
     switch (s.self_test) {
-      case SelfTestState::running: return;
+      case SelfTestState::running: return now >= boot_deadline_ ? overdue() : void();
       case SelfTestState::awaiting_confirm:
         return finish(Result::on_trial, fmt::format("{} on trial, its self-test passed; ota-push confirm keeps it", goal));
       case SelfTestState::failed:
         failure_ = fmt::format("{} failed its self-test: {}", goal, rigfw::self_test_failure_name(s.failure));
         return go_reboot(Stage::revert);
-      case SelfTestState::passed: return; // the confirm is written; idle at the next status
-      case SelfTestState::not_on_trial: return;
+      case SelfTestState::passed: // the confirm is written; idle at the next status
+      case SelfTestState::not_on_trial: return now >= boot_deadline_ ? overdue() : void();
     }
   }
   if (s.phase == BootPhase::idle && is_new && s.self_test == SelfTestState::passed)
@@ -240,6 +243,7 @@ void BoardUpdate::after_status(const BoardSlots& s, Clock::time_point now) {
   if (s.phase == BootPhase::idle && is_new) return finish(Result::updated, fmt::format("{} -> {}", slot_text(before_), goal));
   if (s.phase == BootPhase::idle)
     return fail(fmt::format("the board booted {}: its bootloader refused the new image and kept the old", slot_text(s.primary)));
+  if (now >= boot_deadline_) overdue();
 }
 
 void BoardUpdate::refused(rigfw::Fault fault, std::uint8_t detail) {

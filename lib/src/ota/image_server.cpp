@@ -3,6 +3,7 @@
 #include "rig/ota/image_server.hpp"
 
 #include <charconv>
+#include <chrono>
 #include <string_view>
 #include <thread>
 #include <utility>
@@ -46,6 +47,7 @@ struct ImageServer::Impl {
   ImageServerOptions options;
   asio::io_context io;
   tcp::acceptor acceptor{io};
+  asio::steady_timer retry{io};
   std::thread thread;
   std::uint16_t port = 0;
   std::atomic<std::uint64_t> body_bytes{0}, ranges{0}, connections{0};
@@ -120,7 +122,14 @@ struct ImageServer::Impl {
       // the server closing ends it; any other error (an aborted connection, no descriptor) only
       // that one connection
       if (ec == asio::error::operation_aborted || !acceptor.is_open()) return;
-      if (ec) return accept();
+      if (ec) {
+        // out of descriptors, say: try again shortly, not at once
+        retry.expires_after(std::chrono::milliseconds(50));
+        retry.async_wait([this](boost::beast::error_code e) {
+          if (!e) accept();
+        });
+        return;
+      }
       ++connections;
       boost::beast::error_code ignored;
       s.set_option(tcp::no_delay(true), ignored);

@@ -1,6 +1,7 @@
 // The chunked transfer's board side (rigfw/ota_transfer.hpp) over an in-process link that is cut:
 // the host follows the board's next offset, so every cut costs at most one chunk again.
 #include "ota_board.hpp"
+#include "rigfw/ota_service.hpp"
 #include "rigfw/ota_transfer.hpp"
 
 using namespace ota_test;
@@ -90,4 +91,67 @@ TEST_CASE("ota transfer: repeats are acknowledged, gaps refused, both with the o
   CHECK(r.status == rigfw::OtaStageStatus::wrong_offset);
   CHECK(r.next_offset == 350);
   CHECK(t.query().next_offset == 350);
+}
+
+
+namespace {
+
+// one request through the board's OTA service (rigfw/ota_service.hpp), `repeat` as the link says
+// (the same seq again: its answer was lost); the ota_progress answer's status and next offset
+std::pair<rigfw::OtaStageStatus, uint32_t> ask(Board& b, rigfw::OtaTransfer& t, rigfw::MessageId id, const std::vector<uint8_t>& payload,
+                                               bool repeat) {
+  uint8_t reply[rigfw::max_payload_bytes];
+  const rigfw::LinkAnswer a = rigfw::answer_ota(t, b.flash, rigfw::OtaBoard::joint, b.verifier, id, payload.data(),
+                                                static_cast<uint8_t>(payload.size()), repeat, reply);
+  REQUIRE(a.fault == rigfw::Fault::none);
+  REQUIRE(a.reply_len == rigfw::ota_progress_bytes);
+  return {static_cast<rigfw::OtaStageStatus>(reply[0]), rigfw::detail::get_u32(reply + 1)};
+}
+
+} // namespace
+
+TEST_CASE("ota transfer: a repeated finish, confirm or rollback (its answer lost) is answered as the first one was, not done again") {
+  Board b(old_image);
+  rigfw::OtaTransfer t(b.layout);
+  const uint32_t size = static_cast<uint32_t>(new_image.size());
+  std::vector<uint8_t> start(4);
+  rigfw::detail::put_u32(start.data(), size);
+  REQUIRE(ask(b, t, rigfw::MessageId::ota_start, start, false).first == rigfw::OtaStageStatus::ok);
+  for (uint32_t at = 0; at < size; at += chunk_bytes) {
+    const uint32_t n = std::min(chunk_bytes, size - at);
+    std::vector<uint8_t> c(4);
+    rigfw::detail::put_u32(c.data(), at);
+    c.insert(c.end(), new_image.begin() + at, new_image.begin() + at + n);
+    REQUIRE(ask(b, t, rigfw::MessageId::ota_chunk, c, false).first == rigfw::OtaStageStatus::ok);
+  }
+  // the finish marks the image; its repeat says ok again (not the not_started of a second finish)
+  CHECK(ask(b, t, rigfw::MessageId::ota_finish, {0}, false) == std::pair{rigfw::OtaStageStatus::ok, size});
+  const auto writes = b.flash.writes;
+  CHECK(ask(b, t, rigfw::MessageId::ota_finish, {0}, true) == std::pair{rigfw::OtaStageStatus::ok, size});
+  CHECK(b.flash.writes == writes);
+  CHECK(b.phase() == rigfw::BootPhase::test_pending);
+  // on trial, its self-test not passed: the host's confirm is refused, and so is its repeat
+  REQUIRE(rigfw::boot(b.flash, b.layout, rigfw::OtaBoard::joint, b.verifier).outcome == rigfw::BootOutcome::run_trial);
+  rigfw::OtaTransfer after(b.layout);
+  after.self_test() = rigfw::OtaSelfTest(true, false, 200, true);
+  CHECK(ask(b, after, rigfw::MessageId::ota_confirm, {}, false).first == rigfw::OtaStageStatus::not_tested);
+  CHECK(ask(b, after, rigfw::MessageId::ota_confirm, {}, true).first == rigfw::OtaStageStatus::not_tested);
+  CHECK(b.phase() == rigfw::BootPhase::trial);
+  // passed and waiting for the host: confirmed, and the repeat says ok
+  struct Tel {
+    rigfw::LegFault fault = rigfw::LegFault::none;
+    uint32_t periods = 0;
+  } tel;
+  for (; tel.periods <= 200; ++tel.periods) (void)after.self_test().step(tel, after.stager(), b.flash);
+  REQUIRE(after.self_test().state() == rigfw::SelfTestState::awaiting_confirm);
+  CHECK(ask(b, after, rigfw::MessageId::ota_confirm, {}, false).first == rigfw::OtaStageStatus::ok);
+  CHECK(ask(b, after, rigfw::MessageId::ota_confirm, {}, true).first == rigfw::OtaStageStatus::ok);
+  CHECK(b.phase() == rigfw::BootPhase::idle);
+  CHECK(after.self_test().state() == rigfw::SelfTestState::passed);
+  // with nothing on trial, a confirm is refused
+  CHECK(ask(b, after, rigfw::MessageId::ota_confirm, {}, false).first == rigfw::OtaStageStatus::not_on_trial);
+  // the rollback marks the kept image; its repeat says ok, not busy
+  CHECK(ask(b, after, rigfw::MessageId::ota_rollback, {}, false).first == rigfw::OtaStageStatus::ok);
+  CHECK(ask(b, after, rigfw::MessageId::ota_rollback, {}, true).first == rigfw::OtaStageStatus::ok);
+  CHECK(b.phase() == rigfw::BootPhase::test_pending);
 }
