@@ -17,7 +17,6 @@ LinkGroup::LinkGroup(Transport& link, LinkOptions options) : link_(link), option
 
 void LinkGroup::write(const std::uint8_t* wire, std::size_t n) {
   link_.write(std::string_view(reinterpret_cast<const char*>(wire), n), options_.timeout);
-  bytes_written_ += n;
 }
 
 void LinkGroup::send_hello(Peer& p) {

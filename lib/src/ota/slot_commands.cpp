@@ -17,9 +17,7 @@ namespace rig::ota {
 namespace {
 
 // `id` to every target at once; each one's outcome, in the targets' order
-std::vector<bus::LinkOutcome> ask_all(const RobotLink& link, const std::vector<bus::BoardTarget>& targets, rigfw::MessageId id) {
-  const auto transport = open_robot(link);
-  bus::LinkGroup group(*transport, link_options(link));
+std::vector<bus::LinkOutcome> ask_all(bus::LinkGroup& group, const std::vector<bus::BoardTarget>& targets, rigfw::MessageId id) {
   for (const auto& t : targets) group.start(t.address, id, {});
   std::vector<bus::LinkOutcome> got(targets.size());
   while (group.busy())
@@ -27,6 +25,13 @@ std::vector<bus::LinkOutcome> ask_all(const RobotLink& link, const std::vector<b
       for (std::size_t k = 0; k < targets.size(); ++k)
         if (targets[k].address == o.peer) got[k] = std::move(o);
   return got;
+}
+
+// the same over a port of its own
+std::vector<bus::LinkOutcome> ask_all(const RobotLink& link, const std::vector<bus::BoardTarget>& targets, rigfw::MessageId id) {
+  const auto transport = open_robot(link);
+  bus::LinkGroup group(*transport, link_options(link));
+  return ask_all(group, targets, id);
 }
 
 std::string why_not(const bus::LinkOutcome& o) {
@@ -86,12 +91,7 @@ int ota_push_reboot(const RobotLink& o, double boot_wait_s, const io::Streams& s
   const auto targets = leg_board_targets(o.targets);
   const auto transport = open_robot(o);
   bus::LinkGroup group(*transport, link_options(o));
-  std::vector<bus::LinkOutcome> got(targets.size());
-  for (const auto& t : targets) group.start(t.address, rigfw::MessageId::ota_reboot, {});
-  while (group.busy())
-    for (bus::LinkOutcome& r : group.poll(bus::Millis(200)))
-      for (std::size_t k = 0; k < targets.size(); ++k)
-        if (targets[k].address == r.peer) got[k] = std::move(r);
+  std::vector<bus::LinkOutcome> got = ask_all(group, targets, rigfw::MessageId::ota_reboot);
   for (std::size_t k = 0; k < targets.size(); ++k)
     if (got[k].kind == bus::LinkOutcome::Kind::refused)
       fail_operation(fmt::format("{}: the board refused the reboot: {}{}", targets[k].name, rigfw::fault_name(got[k].fault),

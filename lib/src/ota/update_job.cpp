@@ -18,24 +18,18 @@
 #include "rig/ota/image_file.hpp"
 #include "rig/ota/image_server.hpp"
 #include "rig/ota/update_journal.hpp"
-#include "rigfw/sha256.hpp"
+#include "rig/sim/run_inputs.hpp"
+#include "rigfw/bus_address.hpp"
+#include "rigfw/leg_messages.hpp"
 
 namespace rig::ota {
 
 namespace {
 
-std::string sha256_text(const std::vector<std::uint8_t>& bytes) {
-  rigfw::Sha256 sha;
-  sha.update(bytes.data(), bytes.size());
-  std::uint8_t d[rigfw::sha256_digest_bytes];
-  sha.finish(d);
-  return hex_text({d, sizeof d});
-}
-
 // the boards of `board`'s type among the targets; the others are skipped, and said so
 std::vector<bus::BoardTarget> of_type(const std::vector<bus::BoardTarget>& targets, rigfw::OtaBoard board, std::ostream& err) {
   std::vector<bus::BoardTarget> kept, skipped;
-  for (const auto& t : targets) ((rigfw::node_of(t.address) == 0) == (board == rigfw::OtaBoard::hip) ? kept : skipped).push_back(t);
+  for (const auto& t : targets) ((rigfw::node_of(t.address) == rigfw::hip_board) == (board == rigfw::OtaBoard::hip) ? kept : skipped).push_back(t);
   if (kept.empty())
     fail_usage(fmt::format("the image is for {} boards, and the targets name none (joint0 is a leg's hip/wheel board, joint1 and joint2 its spring joints)",
                            board_name(board)));
@@ -168,7 +162,7 @@ int ota_push_update(const UpdateJobOptions& o, const io::Streams& streams) {
   std::optional<PublicKey> key;
   if (!o.key.empty()) key = read_public_key(o.key);
   const ImageCheck checked = check_image(image, image_path, key);
-  const std::string digest = sha256_text(image);
+  const std::string digest = sim::sha256_hex({reinterpret_cast<const char*>(image.data()), image.size()});
   if (o.resume && journal.sha256 != digest)
     fail_data(fmt::format("this is not the image the journal's update sends (its SHA-256 is {}); give --image {}", journal.sha256, journal.image),
               Where{image_path});

@@ -42,8 +42,6 @@ class LinkGroup {
   //! Reads what arrives until a request ends or `max_wait` has passed (retrying what times out
   //! meanwhile); the requests that ended.
   std::vector<LinkOutcome> poll(Millis max_wait);
-  //! Bytes written so far, frames and retries included.
-  [[nodiscard]] std::uint64_t bytes_written() const { return bytes_written_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -70,7 +68,6 @@ class LinkGroup {
   std::uint16_t session_;
   std::map<std::uint8_t, Peer> peers_;
   rigfw::FrameDecoder decoder_;
-  std::uint64_t bytes_written_ = 0;
 };
 
 } // namespace rig::bus
