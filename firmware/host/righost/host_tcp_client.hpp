@@ -87,8 +87,10 @@ class HostTcpClient final : public righal::TcpClient {
     const std::uint32_t now = clock_.now_us();
     tokens_ = std::min<std::uint64_t>(tokens_ + static_cast<std::uint64_t>(now - last_us_) * bytes_per_s_ / 1'000'000u, 1024);
     last_us_ = now;
+    // the NINA hands bytes over in SPI transfers of up to 64: nothing until one is due (and no
+    // system call on every 10 us step of the board)
     const std::size_t allowed = std::min<std::size_t>(size, tokens_);
-    if (allowed == 0) return 0;
+    if (allowed == 0 || allowed < std::min<std::size_t>(size, 64)) return 0;
     ssize_t n = ::recv(fd_, out, allowed, MSG_DONTWAIT);
     if (n < 0 && errno == EAGAIN) {
       pollfd p{fd_, POLLIN, 0};
